@@ -1,0 +1,35 @@
+/*
+ * clock.c -- y = t.
+ *
+ * The simulation time as a scalar signal: a source with no parameters.
+ */
+#include "block.h"
+
+static const bs_param_spec params[] = {
+    {NULL}
+};
+
+static int setup(bs_setup *s)
+{
+    return bs_setup_ports(s, 0, 1);
+}
+
+static int widths(bs_setup *s)
+{
+    bs_set_output_width(s, 0, 1);
+    return 0;
+}
+
+static void output(bs_ctx *c)
+{
+    c->y[0][0] = c->t;
+}
+
+const bs_block_type bs_clock_block = {
+    .name = "clock",
+    .summary = "the simulation time: y = t",
+    .params = params,
+    .setup = setup,
+    .widths = widths,
+    .output = output,
+};

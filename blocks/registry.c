@@ -1,0 +1,43 @@
+/*
+ * registry.c -- the table of block types.  A new block type is one new
+ * file in blocks/ plus one line here (and one in meson.build).
+ */
+#include <string.h>
+
+#include "block.h"
+
+extern const bs_block_type bs_constant_block, bs_step_block, bs_sine_block,
+    bs_clock_block, bs_gain_block, bs_sum_block, bs_product_block,
+    bs_integrator_block, bs_transfer_function_block, bs_state_space_block,
+    bs_mux_block, bs_demux_block, bs_scope_block, bs_psd_block;
+
+const bs_block_type *const bs_block_types[] = {
+    /* sources */
+    &bs_constant_block,
+    &bs_step_block,
+    &bs_sine_block,
+    &bs_clock_block,
+    /* math */
+    &bs_gain_block,
+    &bs_sum_block,
+    &bs_product_block,
+    /* continuous */
+    &bs_integrator_block,
+    &bs_transfer_function_block,
+    &bs_state_space_block,
+    /* routing */
+    &bs_mux_block,
+    &bs_demux_block,
+    /* sinks */
+    &bs_scope_block,
+    &bs_psd_block,
+    NULL
+};
+
+const bs_block_type *bs_find_block_type(const char *name)
+{
+    for (int i = 0; bs_block_types[i]; i++)
+        if (strcmp(bs_block_types[i]->name, name) == 0)
+            return bs_block_types[i];
+    return NULL;
+}

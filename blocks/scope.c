@@ -1,0 +1,226 @@
+/*
+ * scope.c -- record inputs on the output grid; write a CSV and a summary.
+ *
+ * `inputs` ports in1..inN, each of any width; their elements, in port
+ * order, are the scope's signals.  init preallocates one row of
+ * (t, signal 1, ..., signal W) per sample hit the run can have
+ * (bs_run_max_samples), so sample() only copies numbers; a row that would
+ * not fit is dropped.  finish() writes FILE (default "<block>.csv"): a
+ * header "t,<label 1>,...,<label W>" and one row per sample in %.17g, which
+ * reads back to the same doubles.  Labels are the drivers' names
+ * (bs_input_label) unless the `labels` parameter gives one per signal.
+ *
+ * Results, per signal: "final" (the last value), "min" and "max" over the
+ * whole record, and over the steady window -- the samples with
+ * t >= t_last - f (t_last - t_first), f = bs_run_steady_fraction --
+ * "amplitude" = (max - min) / 2 and "rms" = sqrt(mean(v^2)), the plain RMS
+ * of the values (about zero, not about the window's mean: a signal with a
+ * bias has rms^2 = bias^2 + amplitude^2 / 2).  With no samples the file has
+ * only its header and nothing is reported.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "block.h"
+
+enum { P_INPUTS, P_LABELS, P_FILE };
+
+static const bs_param_spec params[] = {
+    {"inputs", BS_P_NUMBER, "1", 0, "number of input ports (in1..inN), each any width"},
+    {"labels", BS_P_STRINGS, NULL, 0, "one column name per input element (default: the drivers' names)"},
+    {"file", BS_P_STRING, NULL, 0, "output CSV file (default: <block name>.csv)"},
+    {NULL}
+};
+
+#define MAX_INPUTS 32
+#define LABEL_SIZE 256
+static const char *const input_names[MAX_INPUTS] = {
+    "in1", "in2", "in3", "in4", "in5", "in6", "in7", "in8",
+    "in9", "in10", "in11", "in12", "in13", "in14", "in15", "in16",
+    "in17", "in18", "in19", "in20", "in21", "in22", "in23", "in24",
+    "in25", "in26", "in27", "in28", "in29", "in30", "in31", "in32",
+};
+
+typedef struct {
+    double *rows;              /* n_rows x row_size: t, then every signal   */
+    long capacity;             /* rows preallocated                         */
+    long n_rows;               /* rows recorded                             */
+    int row_size;              /* 1 + total input width                     */
+    char file[LABEL_SIZE];     /* output file name                          */
+} scope;
+
+static int setup(bs_setup *s)
+{
+    const bs_value *inputs = bs_setup_param(s, P_INPUTS);
+    const bs_value *labels = bs_setup_param(s, P_LABELS);
+    const bs_value *file = bs_setup_param(s, P_FILE);
+    double n = inputs->num;
+    if (!(n >= 1 && n <= MAX_INPUTS) || n != floor(n))
+        return bs_setup_error(s, inputs, "inputs must be a whole number from 1 to %d, not %g",
+                              MAX_INPUTS, n);
+    for (int i = 0; i < labels->n; i++)
+        if (labels->strs[i][0] == '\0' || strpbrk(labels->strs[i], ",\"\r\n"))
+            return bs_setup_error(s, labels, "labels: \"%s\" cannot be a CSV column name "
+                                  "(empty, or has a comma, quote or newline)", labels->strs[i]);
+    if (file->str && file->str[0] == '\0')
+        return bs_setup_error(s, file, "file must not be empty");
+    if (bs_setup_ports(s, (int)n, 0) < 0)
+        return -1;
+    for (int i = 0; i < (int)n; i++)
+        bs_setup_input_name(s, i, input_names[i]);
+    bs_setup_sample_period(s, 0);
+    return 0;
+}
+
+static int widths(bs_setup *s)
+{
+    const bs_value *labels = bs_setup_param(s, P_LABELS);
+    if (!bs_setup_is_final(s) || !labels->given)
+        return 0;
+    int total = 0;
+    for (int i = 0; i < (int)bs_setup_param(s, P_INPUTS)->num; i++)
+        total += bs_input_width(s, i);
+    if (labels->n != total)
+        return bs_setup_error(s, labels, "labels has %d names but the inputs carry %d signals",
+                              labels->n, total);
+    return 0;
+}
+
+static void release(bs_ctx *c)
+{
+    scope *d = c->data;
+    if (d)
+        free(d->rows);
+    free(d);
+    c->data = NULL;
+}
+
+static int init(bs_ctx *c)
+{
+    scope *d = calloc(1, sizeof *d);
+    if (!d)
+        return bs_block_error(c, "out of memory");
+    c->data = d;
+    d->row_size = 1;
+    for (int i = 0; i < c->n_in; i++)
+        d->row_size += c->uw[i];
+    d->capacity = bs_run_max_samples(c);
+    if (d->capacity > 0) {
+        d->rows = malloc((size_t)d->capacity * (size_t)d->row_size * sizeof *d->rows);
+        if (!d->rows) {
+            release(c);
+            return bs_block_error(c, "out of memory for %ld samples of %d signals",
+                            d->capacity, d->row_size - 1);
+        }
+    }
+    const char *file = c->p[P_FILE].str;
+    int len = file ? snprintf(d->file, sizeof d->file, "%s", file)
+                   : snprintf(d->file, sizeof d->file, "%s.csv", bs_block_name(c));
+    if (len < 0 || len >= (int)sizeof d->file) {
+        release(c);
+        return bs_block_error(c, "output file name is too long");
+    }
+    return 0;
+}
+
+static void sample(bs_ctx *c)
+{
+    scope *d = c->data;
+    if (d->n_rows >= d->capacity)
+        return;
+    double *row = d->rows + d->n_rows * d->row_size;
+    *row++ = c->t;
+    for (int i = 0; i < c->n_in; i++)
+        for (int j = 0; j < c->uw[i]; j++)
+            *row++ = c->u[i][j];
+    d->n_rows++;
+}
+
+/* Name of signal k (0-based over all elements of all ports). */
+static void signal_label(const bs_ctx *c, int k, char *buf, size_t size)
+{
+    const bs_value *labels = &c->p[P_LABELS];
+    if (labels->given) {
+        snprintf(buf, size, "%s", labels->strs[k]);
+        return;
+    }
+    int port = 0;
+    while (k >= c->uw[port])
+        k -= c->uw[port++];
+    bs_input_label(c, port, k, buf, size);
+}
+
+/* The summary of column `col` of the recorded rows. */
+static void report_signal(bs_ctx *c, const scope *d, int col, const char *label)
+{
+    const double *rows = d->rows;
+    long n = d->n_rows;
+    int w = d->row_size;
+    double t_first = rows[0], t_last = rows[(n - 1) * w];
+    double span = t_last - t_first;
+    /* A sample on the window's edge in exact arithmetic is kept even if
+       rounding puts its time a hair before the edge. */
+    double t_from = t_last - bs_run_steady_fraction(c) * span - 1e-9 * span;
+    double lo = INFINITY, hi = -INFINITY, wlo = INFINITY, whi = -INFINITY, sq = 0.0;
+    long in_window = 0;
+    for (long r = 0; r < n; r++) {
+        double t = rows[r * w], v = rows[r * w + col];
+        lo = fmin(lo, v);
+        hi = fmax(hi, v);
+        if (t >= t_from) {
+            wlo = fmin(wlo, v);
+            whi = fmax(whi, v);
+            sq += v * v;
+            in_window++;
+        }
+    }
+    bs_report(c, label, "final", rows[(n - 1) * w + col]);
+    bs_report(c, label, "min", lo);
+    bs_report(c, label, "max", hi);
+    bs_report(c, label, "amplitude", 0.5 * (whi - wlo));
+    bs_report(c, label, "rms", sqrt(sq / (double)in_window));
+}
+
+static int finish(bs_ctx *c)
+{
+    scope *d = c->data;
+    char label[LABEL_SIZE];
+    bs_file *f = bs_file_open(c, d->file);
+    if (!f)
+        return -1;
+    FILE *out = bs_file_stream(f);
+    fputs("t", out);
+    for (int k = 1; k < d->row_size; k++) {
+        signal_label(c, k - 1, label, sizeof label);
+        fprintf(out, ",%s", label);
+    }
+    fputc('\n', out);
+    for (long r = 0; r < d->n_rows; r++) {
+        const double *row = d->rows + r * d->row_size;
+        for (int k = 0; k < d->row_size; k++)
+            fprintf(out, k ? ",%.17g" : "%.17g", row[k]);
+        fputc('\n', out);
+    }
+    if (bs_file_commit(c, f) < 0)
+        return -1;
+    if (d->n_rows == 0)
+        return 0;
+    for (int k = 1; k < d->row_size; k++) {
+        signal_label(c, k - 1, label, sizeof label);
+        report_signal(c, d, k, label);
+    }
+    return 0;
+}
+
+const bs_block_type bs_scope_block = {
+    .name = "scope",
+    .summary = "record inputs on the output grid to a CSV; report final, min, max, amplitude, rms",
+    .params = params,
+    .setup = setup,
+    .widths = widths,
+    .init = init,
+    .sample = sample,
+    .finish = finish,
+    .release = release,
+};

@@ -1,0 +1,46 @@
+/*
+ * sine.c -- y = bias + amplitude sin(frequency t + phase).
+ *
+ * A scalar source, smooth in t, so it needs no events.  The frequency is
+ * angular (rad/s): 2*pi*f for f in hertz.
+ */
+#include <math.h>
+
+#include "block.h"
+
+enum { P_AMPLITUDE, P_FREQUENCY, P_PHASE, P_BIAS };
+
+static const bs_param_spec params[] = {
+    {"amplitude", BS_P_NUMBER, "1", 0, "peak deviation from the bias"},
+    {"frequency", BS_P_NUMBER, "1", 0, "angular frequency (rad/s)"},
+    {"phase", BS_P_NUMBER, "0", 0, "phase at t = 0 (rad)"},
+    {"bias", BS_P_NUMBER, "0", 0, "constant added to the sine"},
+    {NULL}
+};
+
+static int setup(bs_setup *s)
+{
+    return bs_setup_ports(s, 0, 1);
+}
+
+static int widths(bs_setup *s)
+{
+    bs_set_output_width(s, 0, 1);
+    return 0;
+}
+
+static void output(bs_ctx *c)
+{
+    const bs_value *p = c->p;
+    c->y[0][0] = p[P_BIAS].num
+               + p[P_AMPLITUDE].num * sin(p[P_FREQUENCY].num * c->t + p[P_PHASE].num);
+}
+
+const bs_block_type bs_sine_block = {
+    .name = "sine",
+    .summary = "sine source: y = bias + amplitude sin(frequency t + phase)",
+    .params = params,
+    .setup = setup,
+    .widths = widths,
+    .output = output,
+};

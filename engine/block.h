@@ -1,0 +1,187 @@
+/*
+ * block.h -- what a block author sees.
+ *
+ * A block type is one const bs_block_type: its name, a one-line summary, a
+ * parameter schema (data, validated centrally by the engine), and one
+ * function per phase of a run.  The engine never names a block type; it
+ * calls these slots through the registry table in blocks/registry.c.
+ *
+ * Phases, in order:
+ *   setup    once, after parameters are resolved: declare input and output
+ *            ports (count, names, direct feedthrough).  Port counts may
+ *            depend on parameters (a sum's signs), never on widths.
+ *   widths   repeatedly, while the engine propagates signal widths through
+ *            the diagram: read the input widths known so far (0 = not yet
+ *            known) and set the output widths you can.  On the final call
+ *            (bs_setup_is_final) every input width is known: check them,
+ *            report mismatches and declare the number of continuous states.
+ *            Before the final call, never report an error -- just set
+ *            what you can.
+ *   init     once before the run: allocate private data (c->data), write
+ *            the initial continuous state into c->x.
+ *   output   at every right-hand-side evaluation and at every major time:
+ *            compute c->y from c->t, c->u and c->x.  No allocation, no
+ *            string work, no I/O.
+ *   derivatives   after all outputs: write dx/dt into c->dx.
+ *   next_event / event   for sources with discontinuities (a step): the
+ *            engine stops the solver exactly at each event time, calls
+ *            event() there, and restarts the integrator.
+ *   sample   at the block's sample hits (the output grid, or its own
+ *            period), after outputs are computed: sinks record here.
+ *   finish   once after the run, also after a failed or interrupted one:
+ *            write files, report results.
+ *   release  free c->data.  Called whenever init succeeded.
+ * Any slot may be NULL when the block has nothing to do in that phase.
+ *
+ * Error convention: functions return 0 on success or -1 after calling
+ * bs_setup_error / bs_block_error, which record file:line:column and a message.
+ */
+#ifndef BS_BLOCK_H
+#define BS_BLOCK_H
+
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+
+/* ---- Parameters -------------------------------------------------------- */
+
+typedef enum {
+    BS_P_NUMBER,  /* one real number: a YAML number or an expression        */
+    BS_P_VECTOR,  /* list of numbers (each an expression); a number is [n]  */
+    BS_P_MATRIX,  /* list of rows; a number is 1x1, a flat list one row     */
+    BS_P_POLY,    /* polynomial: coefficient list, highest power first, or
+                     an expression in s such as "(m*s^2 + c*s + k)"        */
+    BS_P_STRING,  /* text, taken literally                                  */
+    BS_P_STRINGS  /* list of texts (a single text is a list of one)         */
+} bs_param_kind;
+
+typedef struct {
+    const char *name;         /* key in the YAML block mapping              */
+    bs_param_kind kind;       /* what the value must be                     */
+    const char *fallback;     /* default, written as in YAML ("0", "[0]",
+                                 "hann"); NULL: required or absent          */
+    int required;             /* 1: the model must give it                  */
+    const char *doc;          /* one line for `blocksim blocks TYPE`        */
+} bs_param_spec;
+
+typedef struct {
+    int line, column;         /* 1-based position in the model file         */
+} bs_mark;
+
+typedef struct {
+    int given;                /* 1 if written in the model, 0 if defaulted
+                                 or absent (absent: n == 0)                 */
+    int n;                    /* number of elements (strings: n_strs)       */
+    int rows, cols;           /* shape: number 1x1, vector n x 1,
+                                 matrix rows x cols, poly 1 x n             */
+    const double *v;          /* elements, row-major; poly: coefficients,
+                                 highest power first, leading one nonzero
+                                 unless the polynomial is zero              */
+    double num;               /* v[0], or 0 when n == 0                     */
+    const char *str;          /* BS_P_STRING text (NULL if absent)          */
+    const char *const *strs;  /* BS_P_STRINGS texts                         */
+    bs_mark mark;             /* where the value was written (or the block) */
+} bs_value;
+
+/* ---- Setup: ports, widths, states ---------------------------------------- */
+
+typedef struct bs_setup bs_setup;  /* engine-owned; valid during setup/widths */
+
+const bs_value *bs_setup_param(const bs_setup *s, int index);
+const char *bs_setup_block_name(const bs_setup *s);
+
+/* setup phase */
+int bs_setup_ports(bs_setup *s, int n_inputs, int n_outputs);
+void bs_setup_input_name(bs_setup *s, int port, const char *name);   /* static string */
+void bs_setup_output_name(bs_setup *s, int port, const char *name);  /* static string */
+void bs_setup_feedthrough(bs_setup *s, int port, int direct);        /* default 1 */
+void bs_setup_sample_period(bs_setup *s, double period);  /* 0: output grid; <0: none (default) */
+
+/* widths phase */
+int bs_setup_is_final(const bs_setup *s);
+int bs_input_width(const bs_setup *s, int port);          /* 0 = not known yet */
+int bs_output_width(const bs_setup *s, int port);
+void bs_set_output_width(bs_setup *s, int port, int width);
+void bs_setup_states(bs_setup *s, int n);                 /* final call only */
+
+/* Record an error at a parameter's mark (at == NULL: the block's mark). */
+int bs_setup_error(bs_setup *s, const bs_value *at, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+/* ---- Run-time context ---------------------------------------------------- */
+
+typedef struct bs_block bs_block; /* the engine's record of a block instance */
+
+typedef struct bs_ctx {
+    double t;                  /* current time (set by the engine)           */
+    const double *const *u;    /* u[i]: values of input port i               */
+    double *const *y;          /* y[j]: values of output port j              */
+    const int *uw;             /* uw[i]: width of input port i               */
+    const int *yw;             /* yw[j]: width of output port j              */
+    int n_in, n_out;           /* port counts                                */
+    double *x;                 /* this block's continuous states             */
+    double *dx;                /* their derivatives (derivatives phase)      */
+    int nx;                    /* number of continuous states                */
+    const bs_value *p;         /* resolved parameters, in schema order       */
+    void *data;                /* block-private, owned by the block          */
+    bs_block *block;           /* engine record, for the functions below     */
+} bs_ctx;
+
+/* Run facts, valid in init and finish. */
+double bs_run_t0(const bs_ctx *c);
+double bs_run_t1(const bs_ctx *c);          /* planned stop time */
+double bs_run_dt(const bs_ctx *c);          /* output interval */
+/* Number of sample hits the block will see in a complete run (for
+   preallocation in init; the engine never exceeds it). */
+long bs_run_max_samples(const bs_ctx *c);
+const char *bs_block_name(const bs_ctx *c);
+/* Label of element k of input port i: the driver's name ("x", "sum1.out2"),
+   with "[k]" (1-based) appended when that port is wider than 1. */
+void bs_input_label(const bs_ctx *c, int port, int k, char *buf, size_t size);
+int bs_run_partial(const bs_ctx *c);        /* finish: the run did not complete */
+
+/* Record an error (init/finish) at the block's mark. */
+int bs_block_error(bs_ctx *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+void bs_block_warning(bs_ctx *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* Output files, written whole: bs_file_open gives a stream on a temporary
+   file in the output directory; bs_file_commit closes it and renames it to
+   NAME (or NAME with ".partial" before the extension when the run did not
+   complete, removing any stale complete file of that name).  A file never
+   committed is removed.  Both return 0 or -1 (with the error recorded). */
+typedef struct bs_file bs_file;
+bs_file *bs_file_open(bs_ctx *c, const char *name);
+FILE *bs_file_stream(bs_file *f);
+int bs_file_commit(bs_ctx *c, bs_file *f);
+
+/* Results for the run summary and --json: one number per
+   (signal, key), e.g. ("x", "amplitude", 1.2e-4).  signal may be NULL
+   for a block-wide result.  The key and signal strings are copied. */
+void bs_report(bs_ctx *c, const char *signal, const char *key, double value);
+/* The summary's steady-amplitude window: the last fraction of the run. */
+double bs_run_steady_fraction(const bs_ctx *c);
+
+/* ---- The block type ------------------------------------------------------ */
+
+typedef struct bs_block_type {
+    const char *name;                  /* type name used in YAML             */
+    const char *summary;               /* one line for `blocksim blocks`     */
+    const bs_param_spec *params;       /* terminated by {NULL}               */
+    int (*setup)(bs_setup *s);         /* ports and feedthrough              */
+    int (*widths)(bs_setup *s);        /* width propagation, states          */
+    int (*init)(bs_ctx *c);            /* private data, initial state        */
+    void (*output)(bs_ctx *c);         /* y = f(t, x, u)                     */
+    void (*derivatives)(bs_ctx *c);    /* dx = g(t, x, u)                    */
+    double (*next_event)(const bs_ctx *c, double after); /* next discontinuity
+                                          time > after, or INFINITY         */
+    void (*event)(bs_ctx *c);          /* at that time, before outputs       */
+    void (*sample)(bs_ctx *c);         /* at sample hits, after outputs      */
+    int (*finish)(bs_ctx *c);          /* files and results                  */
+    void (*release)(bs_ctx *c);        /* free c->data                       */
+} bs_block_type;
+
+/* The registry (blocks/registry.c): NULL-terminated. */
+extern const bs_block_type *const bs_block_types[];
+const bs_block_type *bs_find_block_type(const char *name);
+
+#endif

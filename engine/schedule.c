@@ -1,0 +1,123 @@
+/*
+ * schedule.c -- the order in which block outputs are computed.
+ *
+ * A block must run after every block that drives one of its direct-
+ * feedthrough inputs (an integrator's input does not reach its output in
+ * the same instant, so it breaks the dependency).  Kahn's algorithm over
+ * those edges gives a topological order, ties broken by file order so the
+ * schedule is stable.  Blocks left over sit on or behind a cycle of
+ * feedthrough edges: an algebraic loop, reported by the names of the
+ * blocks on it.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "model.h"
+
+/* Walk back from a block left over by Kahn's algorithm along feedthrough
+   edges among left-over blocks until a block repeats: that is a cycle. */
+static int report_loop(bs_model *m, const int *indeg, bs_error *err)
+{
+    int n = m->n_blocks, start = -1;
+    for (int i = 0; i < n && start < 0; i++)
+        if (indeg[i] > 0)
+            start = i;
+    int *seen = malloc((size_t)n * sizeof *seen);
+    int *path = malloc(((size_t)n + 1) * sizeof *path);
+    if (!seen || !path) {
+        free(seen);
+        free(path);
+        return bs_error_set(err, BS_E_NOMEM, m->path, 0, 0, "out of memory");
+    }
+    for (int i = 0; i < n; i++)
+        seen[i] = -1;
+    int len = 0, b = start;
+    while (seen[b] < 0) {
+        seen[b] = len;
+        path[len++] = b;
+        const bs_block *blk = &m->blocks[b];
+        int next = -1;
+        for (int p = 0; p < blk->n_in && next < 0; p++) {
+            int d = blk->driver[p].block;
+            if (blk->feedthrough[p] && indeg[d] > 0)
+                next = d;
+        }
+        b = next; /* a left-over block always has a left-over feedthrough driver */
+    }
+    /* the cycle is path[seen[b]..len-1], walked against the signal flow */
+    int first = seen[b];
+    char text[700] = "";
+    int top = first; /* report at the block that comes first in the file */
+    for (int k = len - 1; k >= first; k--) {
+        size_t used = strlen(text);
+        snprintf(text + used, sizeof text - used, "%s -> ", m->blocks[path[k]].name);
+        if (path[k] < path[top])
+            top = k;
+    }
+    size_t used = strlen(text);
+    snprintf(text + used, sizeof text - used, "%s", m->blocks[path[len - 1]].name);
+    const bs_block *at = &m->blocks[path[top]];
+    free(seen);
+    free(path);
+    return bs_error_set(err, BS_E_MODEL, m->path, at->mark.line, at->mark.column,
+                        "algebraic loop: %s (every block on it passes its input straight to "
+                        "its output; break it with an integrator or a strictly proper "
+                        "transfer function)", text);
+}
+
+int bs_schedule(bs_model *m, bs_error *err)
+{
+    int n = m->n_blocks, rc = 0;
+    int *indeg = calloc((size_t)n + 1, sizeof *indeg);
+    int *first = malloc(((size_t)n + 1) * sizeof *first); /* successor lists */
+    int n_edges = 0;
+    for (int i = 0; i < n; i++)
+        for (int p = 0; p < m->blocks[i].n_in; p++)
+            n_edges += m->blocks[i].feedthrough[p];
+    int *next = malloc(((size_t)n_edges + 1) * sizeof *next);
+    int *to = malloc(((size_t)n_edges + 1) * sizeof *to);
+    int *ready = malloc(((size_t)n + 1) * sizeof *ready);
+    m->order = malloc(((size_t)n + 1) * sizeof *m->order);
+    if (!indeg || !first || !next || !to || !ready || !m->order) {
+        rc = bs_error_set(err, BS_E_NOMEM, m->path, 0, 0, "out of memory");
+        goto done;
+    }
+    for (int i = 0; i < n; i++)
+        first[i] = -1;
+    /* edges added in reverse so each successor list runs in file order */
+    int e = 0;
+    for (int i = n - 1; i >= 0; i--) {
+        const bs_block *b = &m->blocks[i];
+        for (int p = b->n_in - 1; p >= 0; p--) {
+            if (!b->feedthrough[p])
+                continue;
+            int d = b->driver[p].block;
+            to[e] = i;
+            next[e] = first[d];
+            first[d] = e++;
+            indeg[i]++;
+        }
+    }
+    /* a min-heap would give strict file order; a FIFO seeded in file order
+       is stable and linear, which is what matters */
+    int head = 0, tail = 0, count = 0;
+    for (int i = 0; i < n; i++)
+        if (indeg[i] == 0)
+            ready[tail++] = i;
+    while (head < tail) {
+        int b = ready[head++];
+        m->order[count++] = b;
+        for (int k = first[b]; k >= 0; k = next[k])
+            if (--indeg[to[k]] == 0)
+                ready[tail++] = to[k];
+    }
+    if (count < n)
+        rc = report_loop(m, indeg, err);
+done:
+    free(indeg);
+    free(first);
+    free(next);
+    free(to);
+    free(ready);
+    return rc;
+}

@@ -1,0 +1,336 @@
+/*
+ * sim.c -- the run loop: init, outputs, derivatives, events, samples,
+ * finish.
+ *
+ * Between "major times" the solver integrates the continuous states; the
+ * right-hand side runs every block's output() in schedule order, then the
+ * derivatives of the blocks with states.  The major times are the union
+ * of the sample clocks (the output grid, and any block's own period, each
+ * kept as t0 + k*period so that nothing drifts) and the source events (a
+ * step's switching time).  At an event the solver stops exactly there,
+ * the blocks switch, and the integrator restarts: a discontinuity is never
+ * smeared over a step.  Everything the per-step path touches is laid out
+ * before the run; it allocates nothing and looks up no names.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "model.h"
+#include "solver.h"
+
+typedef struct {
+    double period;            /* seconds between hits                        */
+    long k;                   /* index of the next hit                       */
+    double next;              /* t0 + k * period                             */
+} bs_clock;
+
+typedef struct {
+    bs_model *m;
+    bs_block **out;           /* blocks with output(), in schedule order     */
+    int n_out;
+    bs_block **stateful;      /* blocks with states                          */
+    int n_stateful;
+    bs_block **eventful;      /* blocks with next_event()                    */
+    double *event_next;       /* their next event times                      */
+    int n_eventful;
+    bs_block **samplers;      /* blocks with sample()                        */
+    int *sampler_clock;       /* which clock each one follows                */
+    int n_samplers;
+    bs_clock *clocks;
+    int n_clocks;
+    double *x;                /* state at the last major time                */
+    double *scratch_dx;       /* derivatives nobody reads (major times)      */
+    const double *bound_x;    /* the arrays the blocks' x/dx point into now  */
+    double *bound_dx;
+    double t0, t1;
+} bs_run;
+
+/* Point every stateful block's x/dx into the arrays the solver handed us;
+   they change rarely, so this is a pointer compare on most calls. */
+static void bind(bs_run *r, const double *x, double *dx)
+{
+    if (x == r->bound_x && dx == r->bound_dx)
+        return;
+    for (int i = 0; i < r->n_stateful; i++) {
+        bs_block *b = r->stateful[i];
+        b->ctx.x = (double *)x + b->x_offset;
+        b->ctx.dx = dx + b->x_offset;
+    }
+    r->bound_x = x;
+    r->bound_dx = dx;
+}
+
+static void outputs(bs_run *r, double t)
+{
+    for (int i = 0; i < r->n_out; i++) {
+        bs_block *b = r->out[i];
+        b->ctx.t = t;
+        b->type->output(&b->ctx);
+    }
+}
+
+static int rhs(double t, const double *x, double *dx, void *user)
+{
+    bs_run *r = user;
+    bind(r, x, dx);
+    outputs(r, t);
+    for (int i = 0; i < r->n_stateful; i++) {
+        bs_block *b = r->stateful[i];
+        b->ctx.t = t;
+        if (b->type->derivatives)
+            b->type->derivatives(&b->ctx);
+    }
+    return 0;
+}
+
+/* ---- Setting up a run ------------------------------------------------------ */
+
+static int clock_for(bs_run *r, double period)
+{
+    for (int i = 0; i < r->n_clocks; i++)
+        if (fabs(r->clocks[i].period - period) <= 1e-12 * period)
+            return i;
+    bs_clock *c = &r->clocks[r->n_clocks];
+    c->period = period;
+    c->k = 0;
+    c->next = r->t0;
+    return r->n_clocks++;
+}
+
+static int run_prepare(bs_run *r, bs_model *m, bs_error *err)
+{
+    size_t n = (size_t)m->n_blocks + 1;
+    r->m = m;
+    r->out = malloc(n * sizeof *r->out);
+    r->stateful = malloc(n * sizeof *r->stateful);
+    r->eventful = malloc(n * sizeof *r->eventful);
+    r->event_next = malloc(n * sizeof *r->event_next);
+    r->samplers = malloc(n * sizeof *r->samplers);
+    r->sampler_clock = malloc(n * sizeof *r->sampler_clock);
+    r->clocks = malloc((n + 1) * sizeof *r->clocks);
+    r->x = calloc((size_t)m->nx + 1, sizeof *r->x);
+    r->scratch_dx = calloc((size_t)m->nx + 1, sizeof *r->scratch_dx);
+    if (!r->out || !r->stateful || !r->eventful || !r->event_next || !r->samplers ||
+        !r->sampler_clock || !r->clocks || !r->x || !r->scratch_dx)
+        return bs_error_set(err, BS_E_NOMEM, m->path, 0, 0, "out of memory");
+    clock_for(r, m->sim.dt); /* clock 0: the output grid */
+    for (int k = 0; k < m->n_blocks; k++) {
+        bs_block *b = &m->blocks[m->order[k]];
+        if (b->type->output)
+            r->out[r->n_out++] = b;
+        if (b->nx > 0)
+            r->stateful[r->n_stateful++] = b;
+        if (b->type->next_event)
+            r->eventful[r->n_eventful++] = b;
+        if (b->type->sample && b->sample_period >= 0) {
+            r->sampler_clock[r->n_samplers] =
+                clock_for(r, b->sample_period > 0 ? b->sample_period : m->sim.dt);
+            r->samplers[r->n_samplers++] = b;
+        }
+    }
+    bind(r, r->x, r->scratch_dx);
+    return 0;
+}
+
+static void run_free(bs_run *r)
+{
+    free(r->out);
+    free(r->stateful);
+    free(r->eventful);
+    free(r->event_next);
+    free(r->samplers);
+    free(r->sampler_clock);
+    free(r->clocks);
+    free(r->x);
+    free(r->scratch_dx);
+}
+
+long bs_run_max_samples(const bs_ctx *c)
+{
+    const bs_model *m = c->block->model;
+    double p = c->block->sample_period > 0 ? c->block->sample_period : m->sim.dt;
+    return (long)floor((m->run_t1 - m->sim.t0) / p * (1 + 1e-12) + 1e-9) + 1;
+}
+
+/* ---- Progress on a terminal ------------------------------------------------ */
+
+typedef struct {
+    FILE *f;
+    double started, drawn;     /* wall-clock seconds                          */
+    int shown;
+} bs_progress;
+
+static double wall(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void progress(bs_progress *p, double t, double t0, double t1)
+{
+    if (!p->f)
+        return;
+    double now = wall();
+    if (now - p->started < 1.0 || now - p->drawn < 0.1)
+        return;
+    p->drawn = now;
+    p->shown = 1;
+    fprintf(p->f, "\r  t = %-12.6g of %g  [%3.0f%%]  ", t, t1, 100.0 * (t - t0) / (t1 - t0));
+    fflush(p->f);
+}
+
+/* ---- The loop ---------------------------------------------------------------- */
+
+static int integrate(bs_run *r, const bs_run_options *opt, double *t_end, bs_solver **solver,
+                     bs_error *err)
+{
+    bs_model *m = r->m;
+    const double eps = 1e-9 * m->sim.dt;
+    double t = r->t0;
+    bs_progress prog = {.f = opt->progress, .started = wall()};
+
+    for (int i = 0; i < r->n_eventful; i++)
+        r->event_next[i] = r->eventful[i]->type->next_event(&r->eventful[i]->ctx, t);
+    if (m->nx > 0) {
+        bs_solver_config cfg = {m->sim.adams, m->sim.rtol, m->sim.atol, m->sim.max_step,
+                                m->sim.max_steps};
+        *solver = bs_solver_new(m->nx, t, r->x, &cfg, rhs, r, err);
+        if (!*solver)
+            return BS_E_SOLVER;
+    }
+    const double *x = r->x;
+    int rc = 0;
+    for (;;) {
+        bind(r, x, r->scratch_dx);
+        outputs(r, t);
+        for (int c = 0; c < r->n_clocks; c++) {
+            bs_clock *ck = &r->clocks[c];
+            if (ck->next > t + eps)
+                continue;
+            for (int i = 0; i < r->n_samplers; i++)
+                if (r->sampler_clock[i] == c) {
+                    r->samplers[i]->ctx.t = t;
+                    r->samplers[i]->type->sample(&r->samplers[i]->ctx);
+                }
+            ck->k++;
+            ck->next = r->t0 + (double)ck->k * ck->period;
+        }
+        *t_end = t;
+        if (t >= r->t1 - eps)
+            break;
+        if (opt->stop_flag && *opt->stop_flag) {
+            rc = bs_error_set(err, BS_E_INTERRUPTED, m->path, 0, 0, "interrupted at t = %.10g",
+                              t);
+            break;
+        }
+        progress(&prog, t, r->t0, r->t1);
+
+        double target = r->t1, next_event = INFINITY;
+        for (int c = 0; c < r->n_clocks; c++)
+            target = fmin(target, r->clocks[c].next);
+        for (int i = 0; i < r->n_eventful; i++)
+            next_event = fmin(next_event, r->event_next[i]);
+        int at_event = next_event <= target + eps;
+        if (at_event)
+            target = next_event;
+        if (*solver) {
+            if ((rc = bs_solver_advance(*solver, target, fmin(next_event, r->t1), err)) != 0)
+                break;
+            x = bs_solver_state(*solver);
+        }
+        t = target;
+        if (at_event) {
+            for (int i = 0; i < r->n_eventful; i++) {
+                bs_block *b = r->eventful[i];
+                if (r->event_next[i] > t + eps)
+                    continue;
+                b->ctx.t = t;
+                if (b->type->event)
+                    b->type->event(&b->ctx);
+                r->event_next[i] = b->type->next_event(&b->ctx, t + eps);
+            }
+            if (*solver && (rc = bs_solver_restart(*solver, t, x, err)) != 0)
+                break;
+        }
+    }
+    if (prog.shown) {
+        fprintf(prog.f, "\r%60s\r", "");
+        fflush(prog.f);
+    }
+    return rc;
+}
+
+int bs_model_run(bs_model *m, const bs_run_options *opt, bs_results **results, bs_error *err)
+{
+    bs_error_clear(err);
+    *results = bs_results_new();
+    if (!*results)
+        return bs_error_set(err, BS_E_NOMEM, m->path, 0, 0, "out of memory");
+    m->results = *results;
+    m->out_dir = opt->out_dir ? opt->out_dir : ".";
+    m->run_t1 = isnan(opt->stop_time) ? m->sim.t1 : opt->stop_time;
+    m->partial = 0;
+    m->run_error = err;
+    if (!(m->run_t1 > m->sim.t0))
+        return bs_error_set(err, BS_E_MODEL, m->path, 0, 0,
+                            "--stop-time %g is not after the start time %g", m->run_t1,
+                            m->sim.t0);
+    if (bs_mkdir_p(m->out_dir))
+        return bs_error_set(err, BS_E_IO, m->path, 0, 0, "cannot create output directory '%s'",
+                            m->out_dir);
+
+    bs_run r = {0};
+    r.t0 = m->sim.t0;
+    r.t1 = m->run_t1;
+    bs_solver *solver = NULL;
+    double t_end = r.t0;
+    int rc = run_prepare(&r, m, err);
+    for (int i = 0; rc == 0 && i < m->n_blocks; i++) {
+        bs_block *b = &m->blocks[i];
+        b->ctx.x = r.x + b->x_offset;
+        b->ctx.t = r.t0;
+        if (b->type->init && (rc = b->type->init(&b->ctx)) != 0)
+            rc = err->code ? err->code : BS_E_MODEL;
+        else
+            b->inited = 1;
+    }
+    if (rc == 0)
+        rc = integrate(&r, opt, &t_end, &solver, err);
+
+    /* finish even after a failure: sinks keep what was computed, marked partial */
+    m->partial = rc != 0;
+    bs_error finish_err;
+    bs_error_clear(&finish_err);
+    m->run_error = rc ? &finish_err : err;
+    for (int i = 0; i < m->n_blocks; i++) {
+        bs_block *b = &m->blocks[i];
+        if (b->inited && b->type->finish && b->type->finish(&b->ctx) && rc == 0)
+            rc = err->code ? err->code : BS_E_IO;
+    }
+    bs_solver_stats st = {0};
+    if (solver)
+        bs_solver_get_stats(solver, &st);
+    st.t_reached = t_end;
+    bs_results_set_status(*results, m->partial || rc != 0, t_end, &st);
+    for (int i = 0; i < m->n_blocks; i++) {
+        bs_block *b = &m->blocks[i];
+        if (b->inited && b->type->release)
+            b->type->release(&b->ctx);
+        b->inited = 0;
+        b->ctx.data = NULL;
+    }
+    bs_solver_free(solver);
+    run_free(&r);
+    m->run_error = NULL;
+    m->results = NULL;
+    return rc;
+}
+
+bs_run_options bs_run_defaults(void)
+{
+    bs_run_options o = {.stop_time = NAN, .out_dir = "out"};
+    return o;
+}

@@ -1,0 +1,72 @@
+project('blocksim', 'c',
+  version : '0.1.0',
+  license : 'MIT',
+  meson_version : '>= 1.0',
+  default_options : ['c_std=c11', 'warning_level=3', 'werror=true',
+                     'buildtype=debugoptimized', 'b_ndebug=if-release'])
+
+cc = meson.get_compiler('c')
+add_project_arguments('-D_POSIX_C_SOURCE=200809L', '-Wshadow', '-Wstrict-prototypes',
+                      '-Wmissing-prototypes', '-Wno-unused-parameter', language : 'c')
+
+m_dep = cc.find_library('m')
+yaml_dep = dependency('yaml-0.1')
+fftw_dep = dependency('fftw3')
+lapacke_dep = dependency('lapacke')
+plplot_dep = dependency('plplot')
+# Debian's libsundials-dev 6.4 ships CMake configs and no pkg-config files;
+# the libraries and headers sit in the default paths, so find them directly.
+sundials_libs = []
+foreach lib : ['sundials_cvode', 'sundials_nvecserial', 'sundials_sunmatrixdense',
+               'sundials_sunlinsoldense', 'sundials_sunnonlinsolfixedpoint']
+  sundials_libs += cc.find_library(lib)
+endforeach
+if not cc.has_header('cvode/cvode.h')
+  error('SUNDIALS CVODE headers not found: install libsundials-dev')
+endif
+sundials_dep = declare_dependency(dependencies : sundials_libs)
+
+engine_inc = include_directories('engine')
+
+engine_src = files(
+  'engine/error.c',
+  'engine/expr.c',
+  'engine/model.c',
+  'engine/load_yaml.c',
+  'engine/params.c',
+  'engine/schedule.c',
+  'engine/solver.c',
+  'engine/sim.c',
+  'engine/output.c',
+)
+
+blocks_src = files(
+  'blocks/registry.c',
+  'blocks/constant.c',
+  'blocks/step.c',
+  'blocks/sine.c',
+  'blocks/clock.c',
+  'blocks/gain.c',
+  'blocks/sum.c',
+  'blocks/product.c',
+  'blocks/integrator.c',
+  'blocks/transfer_function.c',
+  'blocks/state_space.c',
+  'blocks/mux.c',
+  'blocks/demux.c',
+  'blocks/scope.c',
+  'blocks/psd.c',
+)
+
+libblocksim = static_library('blocksim', engine_src, blocks_src,
+  include_directories : engine_inc,
+  dependencies : [m_dep, yaml_dep, fftw_dep, sundials_dep])
+
+blocksim_dep = declare_dependency(link_with : libblocksim,
+  include_directories : engine_inc,
+  dependencies : [m_dep, yaml_dep, fftw_dep, sundials_dep])
+
+blocksim_exe = executable('blocksim', 'tools/blocksim.c',
+  dependencies : [blocksim_dep], install : true)
+
+subdir('tests')

@@ -1,0 +1,42 @@
+/* test_list.h -- every test, once.  X(name) for void name(void). */
+
+/* expressions and polynomials: test_expr.c */
+X(test_expr_numbers)
+X(test_expr_precedence)
+X(test_expr_functions)
+X(test_expr_constants)
+X(test_expr_variables)
+X(test_expr_syntax_errors)
+X(test_expr_name_errors)
+X(test_expr_math_errors)
+X(test_expr_closest_name)
+X(test_expr_poly_expand)
+X(test_expr_poly_suspension)
+X(test_expr_poly_errors)
+
+/* blocks, one model each: test_blocks.c */
+X(test_blocks_integrate)
+X(test_blocks_step_corner)
+X(test_blocks_lag)
+X(test_blocks_override)
+X(test_blocks_proper_tf)
+X(test_blocks_mass_spring)
+X(test_blocks_mass_spring_tf)
+X(test_blocks_mass_spring_ss)
+X(test_blocks_sum_product)
+X(test_blocks_mux_demux)
+X(test_blocks_bad_params)
+
+/* sinks (scope, psd): test_sinks.c */
+X(test_sinks_periodogram)
+X(test_sinks_welch)
+X(test_sinks_scope)
+X(test_sinks_scope_labels)
+
+/* engine: loading, scheduling, solver: test_engine.c */
+
+/* bad models: test_bad.c */
+
+/* command line: test_cli.c */
+
+/* suspension study against the reference: test_suspension.c */

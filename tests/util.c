@@ -1,0 +1,148 @@
+/*
+ * util.c -- test helpers: run a model into a scratch directory, read CSVs.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "test.h"
+#include "util.h"
+
+int bs_test_run(const char *model, const char *const *overrides, const char *tag,
+                bs_results **res)
+{
+    char path[1024], out[1024];
+    snprintf(path, sizeof path, "%s/%s", bs_test_srcdir, model);
+    snprintf(out, sizeof out, "%s/%s", bs_test_tmpdir, tag);
+    bs_override ov[32];
+    char texts[32][256];
+    int n = 0;
+    for (; overrides && overrides[n] && n < 32; n++) {
+        snprintf(texts[n], sizeof texts[n], "%s", overrides[n]);
+        char *eq = strchr(texts[n], '=');
+        if (!eq) {
+            bs_test_fail(__FILE__, __LINE__, "override '%s' has no '='", overrides[n]);
+            return BS_E_MODEL;
+        }
+        *eq = 0;
+        ov[n].name = texts[n];
+        ov[n].value = eq + 1;
+    }
+    bs_error err;
+    bs_model *m = bs_model_load(path, ov, n, &err);
+    if (!m) {
+        char msg[2048];
+        bs_error_format(&err, msg, sizeof msg);
+        bs_test_fail(__FILE__, __LINE__, "loading %s: %s", model, msg);
+        if (res)
+            *res = NULL;
+        return err.code ? err.code : BS_E_MODEL;
+    }
+    bs_run_options opt = bs_run_defaults();
+    opt.out_dir = out;
+    bs_results *r = NULL;
+    int rc = bs_model_run(m, &opt, &r, &err);
+    if (rc) {
+        char msg[2048];
+        bs_error_format(&err, msg, sizeof msg);
+        fprintf(stderr, "    (run of %s: %s)\n", model, msg);
+    }
+    if (res)
+        *res = r;
+    else
+        bs_results_free(r);
+    bs_model_free(m);
+    return rc;
+}
+
+const char *bs_test_out(const char *tag, const char *file)
+{
+    static char buf[2048];
+    snprintf(buf, sizeof buf, "%s/%s/%s", bs_test_tmpdir, tag, file);
+    return buf;
+}
+
+struct bs_csv {
+    char **names;
+    int cols, rows;
+    double *v;                 /* rows x cols                                 */
+};
+
+void bs_csv_free(bs_csv *c)
+{
+    if (!c)
+        return;
+    for (int i = 0; i < c->cols; i++)
+        free(c->names[i]);
+    free(c->names);
+    free(c->v);
+    free(c);
+}
+
+bs_csv *bs_csv_read(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    if (!f) {
+        bs_test_fail(__FILE__, __LINE__, "cannot open %s", path);
+        return NULL;
+    }
+    bs_csv *c = calloc(1, sizeof *c);
+    char *line = NULL;
+    size_t cap = 0;
+    int cap_rows = 0;
+    while (c && getline(&line, &cap, f) > 0) {
+        if (line[0] == '#')
+            continue;
+        line[strcspn(line, "\r\n")] = 0;
+        if (!c->names) {
+            int n = 1;
+            for (char *p = line; *p; p++)
+                n += *p == ',';
+            c->names = calloc((size_t)n, sizeof *c->names);
+            char *save = NULL;
+            for (char *tok = strtok_r(line, ",", &save); tok; tok = strtok_r(NULL, ",", &save))
+                c->names[c->cols++] = strdup(tok);
+            continue;
+        }
+        if (c->rows == cap_rows) {
+            cap_rows = cap_rows ? 2 * cap_rows : 256;
+            c->v = realloc(c->v, (size_t)cap_rows * (size_t)c->cols * sizeof *c->v);
+        }
+        char *p = line;
+        for (int k = 0; k < c->cols; k++) {
+            c->v[(size_t)c->rows * (size_t)c->cols + (size_t)k] = strtod(p, &p);
+            if (*p == ',')
+                p++;
+        }
+        c->rows++;
+    }
+    free(line);
+    fclose(f);
+    return c;
+}
+
+int bs_csv_rows(const bs_csv *c) { return c ? c->rows : 0; }
+int bs_csv_cols(const bs_csv *c) { return c ? c->cols : 0; }
+const char *bs_csv_name(const bs_csv *c, int col) { return c->names[col]; }
+
+int bs_csv_col(const bs_csv *c, const char *name)
+{
+    for (int i = 0; c && i < c->cols; i++)
+        if (strcmp(c->names[i], name) == 0)
+            return i;
+    return -1;
+}
+
+double bs_csv_get(const bs_csv *c, int row, int col)
+{
+    if (!c || row < 0 || row >= c->rows || col < 0 || col >= c->cols)
+        return NAN;
+    return c->v[(size_t)row * (size_t)c->cols + (size_t)col];
+}
+
+double bs_csv_at(const bs_csv *c, int col, double t)
+{
+    for (int r = 0; c && r < c->rows; r++)
+        if (fabs(c->v[(size_t)r * (size_t)c->cols] - t) <= 1e-9)
+            return bs_csv_get(c, r, col);
+    return NAN;
+}

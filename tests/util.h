@@ -1,0 +1,34 @@
+/*
+ * util.h -- helpers for tests: run a model through the library into a
+ * scratch directory, and read back the CSV files its sinks wrote.
+ */
+#ifndef BS_TEST_UTIL_H
+#define BS_TEST_UTIL_H
+
+#include "blocksim.h"
+
+/* Load and run srcdir/model with overrides ("name=value", NULL-terminated
+   array, or NULL) writing into tmpdir/tag/.  Returns bs_model_run's code
+   (or BS_E_MODEL when loading failed; the error is printed as a test
+   failure unless expect_fail).  *res may be NULL if not wanted. */
+int bs_test_run(const char *model, const char *const *overrides, const char *tag,
+                bs_results **res);
+
+/* Path of a file written by test run `tag`: tmpdir/tag/file (static buffer). */
+const char *bs_test_out(const char *tag, const char *file);
+
+/* A CSV file with a header row of column names and numeric rows.  Lines
+   starting with '#' are skipped. */
+typedef struct bs_csv bs_csv;
+bs_csv *bs_csv_read(const char *path);      /* NULL (and a test failure) if unreadable */
+int bs_csv_rows(const bs_csv *c);
+int bs_csv_cols(const bs_csv *c);
+int bs_csv_col(const bs_csv *c, const char *name);   /* -1 if absent */
+const char *bs_csv_name(const bs_csv *c, int col);
+double bs_csv_get(const bs_csv *c, int row, int col);
+/* Value of column `col` at the row whose first column equals t (within
+   1e-9); NAN if there is none. */
+double bs_csv_at(const bs_csv *c, int col, double t);
+void bs_csv_free(bs_csv *c);
+
+#endif

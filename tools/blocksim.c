@@ -1,0 +1,441 @@
+/*
+ * blocksim.c -- the command-line program.
+ *
+ *   blocksim run MODEL [-p name=value]... [--stop-time T] [--out DIR]
+ *                      [--json] [--stats]
+ *   blocksim check MODEL [-p name=value]...
+ *   blocksim blocks [TYPE]
+ *   blocksim --help | --version
+ *
+ * Exit status: 0 success; 1 the run failed (solver, files); 2 the model or
+ * the command line is wrong; 130 interrupted (Ctrl-C), results kept and
+ * marked partial.
+ */
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "block.h"
+#include "blocksim.h"
+
+#define MAX_OVERRIDES 128
+
+static const char usage[] =
+    "usage: blocksim run MODEL [-p name=value]... [--stop-time T] [--out DIR]\n"
+    "                          [--json] [--stats]\n"
+    "       blocksim check MODEL [-p name=value]...\n"
+    "       blocksim blocks [TYPE]\n"
+    "       blocksim --help | --version\n"
+    "\n"
+    "  run      load, check and simulate MODEL; sinks write into DIR (default out/)\n"
+    "           and a summary is printed (JSON with --json)\n"
+    "  check    load and check MODEL and print the block schedule\n"
+    "  blocks   list the block types, or describe one\n"
+    "\n"
+    "  -p name=value    override a model parameter (an expression of earlier ones);\n"
+    "                   everything that depends on it follows\n"
+    "  --stop-time T    simulate to T instead of the model's stop time\n"
+    "  --out DIR        output directory (default: out)\n"
+    "  --json           print the summary as one JSON object\n"
+    "  --stats          print the solver's counters\n"
+    "\n"
+    "exit status: 0 ok, 1 run failed, 2 bad model or arguments, 130 interrupted\n";
+
+static volatile sig_atomic_t interrupted;
+
+static void on_sigint(int sig)
+{
+    (void)sig;
+    interrupted = 1;
+}
+
+typedef struct {
+    const char *command, *model, *out_dir, *type;
+    bs_override ov[MAX_OVERRIDES];
+    int n_ov;
+    double stop_time;
+    int json, stats;
+} options;
+
+static int bad_usage(const char *fmt, const char *arg)
+{
+    fprintf(stderr, "blocksim: ");
+    fprintf(stderr, fmt, arg);
+    fprintf(stderr, "\n(see blocksim --help)\n");
+    return 2;
+}
+
+static int parse_args(int argc, char **argv, options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->stop_time = NAN;
+    o->out_dir = "out";
+    o->command = argv[1];
+    for (int i = 2; i < argc; i++) {
+        const char *a = argv[i];
+        int has_value = i + 1 < argc;
+        if (strcmp(a, "-p") == 0 || strcmp(a, "--param") == 0) {
+            if (!has_value)
+                return bad_usage("%s needs name=value", a);
+            char *eq = strchr(argv[++i], '=');
+            if (!eq || eq == argv[i] || !eq[1])
+                return bad_usage("-p %s: expected name=value", argv[i]);
+            if (o->n_ov == MAX_OVERRIDES)
+                return bad_usage("too many -p options (at most %s)", "128");
+            *eq = 0;
+            o->ov[o->n_ov].name = argv[i];
+            o->ov[o->n_ov++].value = eq + 1;
+        } else if (strcmp(a, "--stop-time") == 0) {
+            char *end;
+            if (!has_value)
+                return bad_usage("%s needs a time", a);
+            o->stop_time = strtod(argv[++i], &end);
+            if (*end || end == argv[i] || !isfinite(o->stop_time))
+                return bad_usage("--stop-time %s: not a number", argv[i]);
+        } else if (strcmp(a, "--out") == 0) {
+            if (!has_value)
+                return bad_usage("%s needs a directory", a);
+            o->out_dir = argv[++i];
+        } else if (strcmp(a, "--json") == 0) {
+            o->json = 1;
+        } else if (strcmp(a, "--stats") == 0) {
+            o->stats = 1;
+        } else if (a[0] == '-' && a[1]) {
+            return bad_usage("unknown option '%s'", a);
+        } else if (!o->model) {
+            o->model = a;
+        } else {
+            return bad_usage("unexpected argument '%s'", a);
+        }
+    }
+    return 0;
+}
+
+/* ---- JSON ------------------------------------------------------------------ */
+
+static void json_string(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; s && *s; s++) {
+        unsigned char ch = (unsigned char)*s;
+        if (ch == '"' || ch == '\\')
+            fprintf(f, "\\%c", ch);
+        else if (ch == '\n')
+            fputs("\\n", f);
+        else if (ch < 0x20)
+            fprintf(f, "\\u%04x", ch);
+        else
+            fputc(ch, f);
+    }
+    fputc('"', f);
+}
+
+static void json_number(FILE *f, double v)
+{
+    if (isfinite(v))
+        fprintf(f, "%.10g", v);
+    else
+        fputs("null", f);
+}
+
+static int same(const char *a, const char *b)
+{
+    return (a == NULL && b == NULL) || (a && b && strcmp(a, b) == 0);
+}
+
+/* Has the (block, signal) pair appeared before entry i? */
+static int seen_before(const bs_results *r, int i, int by_signal)
+{
+    const char *b, *t, *s, *k, *b2, *t2, *s2, *k2;
+    double v;
+    bs_results_entry(r, i, &b, &t, &s, &k, &v);
+    for (int j = 0; j < i; j++) {
+        bs_results_entry(r, j, &b2, &t2, &s2, &k2, &v);
+        if (strcmp(b, b2) == 0 && (!by_signal || same(s, s2)))
+            return 1;
+    }
+    return 0;
+}
+
+static void print_stats_json(FILE *f, const bs_solver_stats *st)
+{
+    fprintf(f, "\"stats\": {\"steps\": %ld, \"rhs_evals\": %ld, \"rhs_evals_jacobian\": %ld, "
+               "\"jacobian_evals\": %ld, \"linear_setups\": %ld, \"error_test_fails\": %ld, "
+               "\"nonlinear_iters\": %ld, \"convergence_fails\": %ld, \"last_step\": ",
+            st->steps, st->rhs_evals, st->rhs_evals_jacobian, st->jacobian_evals,
+            st->linear_setups, st->error_test_fails, st->nonlinear_iters, st->convergence_fails);
+    json_number(f, st->last_step);
+    fputc('}', f);
+}
+
+static void print_json(FILE *f, const char *model, const bs_model *m, const bs_results *r,
+                       int rc, const bs_error *err)
+{
+    fprintf(f, "{\"model\": ");
+    json_string(f, model);
+    fprintf(f, ", \"status\": \"%s\", \"t_end\": ", rc == 0 ? "complete" : "partial");
+    json_number(f, bs_results_t_end(r));
+    if (rc) {
+        char msg[2048];
+        bs_error_format(err, msg, sizeof msg);
+        fprintf(f, ", \"error\": ");
+        json_string(f, msg);
+    }
+    fprintf(f, ", \"blocks\": {");
+    int n = bs_results_count(r), first_block = 1;
+    const char *b, *t, *s, *k, *b2, *t2, *s2, *k2;
+    double v;
+    for (int i = 0; i < n; i++) {
+        if (seen_before(r, i, 0))
+            continue;
+        bs_results_entry(r, i, &b, &t, &s, &k, &v);
+        fprintf(f, "%s", first_block ? "" : ", ");
+        first_block = 0;
+        json_string(f, b);
+        fprintf(f, ": {\"type\": ");
+        json_string(f, t);
+        fprintf(f, ", \"files\": [");
+        for (int j = 0, nf = 0; j < bs_results_file_count(r); j++) {
+            const char *fb;
+            const char *path = bs_results_file(r, j, &fb);
+            if (strcmp(fb, b) == 0) {
+                fprintf(f, "%s", nf++ ? ", " : "");
+                json_string(f, path);
+            }
+        }
+        fprintf(f, "], \"values\": {");
+        for (int j = i, nv = 0; j < n; j++) { /* block-wide values */
+            bs_results_entry(r, j, &b2, &t2, &s2, &k2, &v);
+            if (strcmp(b2, b) || s2)
+                continue;
+            fprintf(f, "%s", nv++ ? ", " : "");
+            json_string(f, k2);
+            fprintf(f, ": ");
+            json_number(f, v);
+        }
+        fprintf(f, "}, \"signals\": {");
+        for (int j = i, ns = 0; j < n; j++) {
+            bs_results_entry(r, j, &b2, &t2, &s2, &k2, &v);
+            if (strcmp(b2, b) || !s2 || seen_before(r, j, 1))
+                continue;
+            const char *sig = s2;
+            fprintf(f, "%s", ns++ ? ", " : "");
+            json_string(f, sig);
+            fprintf(f, ": {");
+            for (int q = j, nk = 0; q < n; q++) {
+                bs_results_entry(r, q, &b2, &t2, &s2, &k2, &v);
+                if (strcmp(b2, b) || !same(s2, sig))
+                    continue;
+                fprintf(f, "%s", nk++ ? ", " : "");
+                json_string(f, k2);
+                fprintf(f, ": ");
+                json_number(f, v);
+            }
+            fputc('}', f);
+        }
+        fprintf(f, "}}");
+    }
+    fprintf(f, "}, \"warnings\": [");
+    for (int i = 0; m && i < bs_model_warning_count(m); i++) {
+        char msg[2048];
+        bs_error_format(bs_model_warning(m, i), msg, sizeof msg);
+        fprintf(f, "%s", i ? ", " : "");
+        json_string(f, msg);
+    }
+    fprintf(f, "], ");
+    print_stats_json(f, bs_results_stats(r));
+    fprintf(f, "}\n");
+}
+
+/* ---- Text summary ------------------------------------------------------------ */
+
+static void print_summary(FILE *f, const char *model, const bs_results *r, int rc)
+{
+    fprintf(f, "%s: %s, t = %g\n", model, rc == 0 ? "complete" : "PARTIAL (run did not finish)",
+            bs_results_t_end(r));
+    int n = bs_results_count(r);
+    const char *b, *t, *s, *k, *b2, *t2, *s2, *k2;
+    double v;
+    for (int i = 0; i < n; i++) {
+        if (seen_before(r, i, 0))
+            continue;
+        bs_results_entry(r, i, &b, &t, &s, &k, &v);
+        fprintf(f, "\n%s '%s'", t, b);
+        for (int j = 0; j < bs_results_file_count(r); j++) {
+            const char *fb;
+            const char *path = bs_results_file(r, j, &fb);
+            if (strcmp(fb, b) == 0)
+                fprintf(f, "  -> %s", path);
+        }
+        fputc('\n', f);
+        /* header: the keys of this block's first signal, in order */
+        fprintf(f, "  %-22s", "signal");
+        const char *first_sig = NULL;
+        int have_first = 0;
+        for (int j = i; j < n; j++) {
+            bs_results_entry(r, j, &b2, &t2, &s2, &k2, &v);
+            if (strcmp(b2, b))
+                continue;
+            if (!have_first) {
+                first_sig = s2;
+                have_first = 1;
+            }
+            if (same(s2, first_sig))
+                fprintf(f, " %14s", k2);
+        }
+        fputc('\n', f);
+        for (int j = i; j < n; j++) {
+            bs_results_entry(r, j, &b2, &t2, &s2, &k2, &v);
+            if (strcmp(b2, b) || seen_before(r, j, 1))
+                continue;
+            const char *sig = s2;
+            fprintf(f, "  %-22s", sig ? sig : "-");
+            for (int q = j; q < n; q++) {
+                bs_results_entry(r, q, &b2, &t2, &s2, &k2, &v);
+                if (strcmp(b2, b) == 0 && same(s2, sig))
+                    fprintf(f, " %14.7g", v);
+            }
+            fputc('\n', f);
+        }
+    }
+}
+
+static void print_stats(FILE *f, const bs_solver_stats *st)
+{
+    fprintf(f, "\nsolver statistics\n"
+               "  steps                      %ld\n"
+               "  rhs evaluations            %ld\n"
+               "  rhs evaluations (Jacobian) %ld\n"
+               "  Jacobian evaluations       %ld\n"
+               "  linear solver setups       %ld\n"
+               "  nonlinear iterations       %ld\n"
+               "  error test failures        %ld\n"
+               "  convergence failures       %ld\n"
+               "  last step size             %g\n",
+            st->steps, st->rhs_evals, st->rhs_evals_jacobian, st->jacobian_evals,
+            st->linear_setups, st->nonlinear_iters, st->error_test_fails,
+            st->convergence_fails, st->last_step);
+}
+
+/* ---- Commands ---------------------------------------------------------------- */
+
+static bs_model *load(const options *o)
+{
+    bs_error err;
+    bs_model *m = bs_model_load(o->model, o->ov, o->n_ov, &err);
+    if (!m) {
+        bs_error_print(&err, stderr);
+        return NULL;
+    }
+    for (int i = 0; i < bs_model_warning_count(m); i++) {
+        fprintf(stderr, "warning: ");
+        bs_error_print(bs_model_warning(m, i), stderr);
+    }
+    return m;
+}
+
+static int cmd_run(const options *o)
+{
+    bs_model *m = load(o);
+    if (!m)
+        return 2;
+    struct sigaction sa = {0};
+    sa.sa_handler = on_sigint;
+    sigaction(SIGINT, &sa, NULL);
+    bs_run_options opt = bs_run_defaults();
+    opt.stop_time = o->stop_time;
+    opt.out_dir = o->out_dir;
+    opt.stop_flag = &interrupted;
+    opt.progress = isatty(STDERR_FILENO) ? stderr : NULL;
+    bs_results *r = NULL;
+    bs_error err;
+    int rc = bs_model_run(m, &opt, &r, &err);
+    if (rc)
+        bs_error_print(&err, stderr);
+    if (r) {
+        if (o->json) {
+            print_json(stdout, o->model, m, r, rc, &err);
+        } else {
+            print_summary(stdout, o->model, r, rc);
+            if (o->stats)
+                print_stats(stdout, bs_results_stats(r));
+        }
+    }
+    bs_results_free(r);
+    bs_model_free(m);
+    switch (rc) {
+    case 0: return 0;
+    case BS_E_MODEL: return 2;
+    case BS_E_INTERRUPTED: return 130;
+    default: return 1;
+    }
+}
+
+static int cmd_check(const options *o)
+{
+    bs_model *m = load(o);
+    if (!m)
+        return 2;
+    printf("%s: ok\n", o->model);
+    bs_model_print_schedule(m, stdout);
+    bs_model_free(m);
+    return 0;
+}
+
+static const char *kind_name(bs_param_kind k)
+{
+    static const char *const names[] = {"number", "vector", "matrix", "polynomial", "text",
+                                        "texts"};
+    return names[k];
+}
+
+static int cmd_blocks(const char *type)
+{
+    if (!type) {
+        for (int i = 0; bs_block_types[i]; i++)
+            printf("  %-18s %s\n", bs_block_types[i]->name, bs_block_types[i]->summary);
+        return 0;
+    }
+    const bs_block_type *t = bs_find_block_type(type);
+    if (!t) {
+        fprintf(stderr, "blocksim: unknown block type '%s' (see blocksim blocks)\n", type);
+        return 2;
+    }
+    printf("%s: %s\n\nparameters:\n", t->name, t->summary);
+    for (const bs_param_spec *p = t->params; p && p->name; p++)
+        printf("  %-16s %-10s %-14s %s\n", p->name, kind_name(p->kind),
+               p->required ? "(required)" : p->fallback ? p->fallback : "(optional)", p->doc);
+    if (!t->params || !t->params[0].name)
+        printf("  (none)\n");
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        fputs(usage, stderr);
+        return 2;
+    }
+    if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 ||
+        strcmp(argv[1], "help") == 0) {
+        fputs(usage, stdout);
+        return 0;
+    }
+    if (strcmp(argv[1], "--version") == 0) {
+        printf("blocksim %s\n", BS_VERSION);
+        return 0;
+    }
+    options o;
+    if (parse_args(argc, argv, &o))
+        return 2;
+    if (strcmp(o.command, "blocks") == 0)
+        return cmd_blocks(o.model);
+    if (strcmp(o.command, "run") != 0 && strcmp(o.command, "check") != 0)
+        return bad_usage("unknown command '%s'", o.command);
+    if (!o.model)
+        return bad_usage("%s needs a MODEL file", o.command);
+    return strcmp(o.command, "run") == 0 ? cmd_run(&o) : cmd_check(&o);
+}
