@@ -22,7 +22,8 @@
  *   periodogram  one transform of the whole record (L = N, M = nfft or N).
  *   welch        segments of L = `segment` samples starting every
  *                L - floor(overlap L) samples, as many as fit; P is the
- *                mean of their periodograms (M = nfft or L).
+ *                mean of their periodograms (M = nfft or L).  segment and
+ *                overlap only matter here.
  *
  * Output: FILE (default "<block>.csv"), columns f_hz, omega_rad_s, then
  * one density column per input element named by its label.  Results per
@@ -47,7 +48,7 @@ enum { P_SAMPLE_RATE, P_METHOD, P_WINDOW, P_SEGMENT, P_OVERLAP, P_NFFT, P_DETREN
 
 static const bs_param_spec params[] = {
     {"sample_rate", BS_P_NUMBER, "100", 0, "sampling rate fs (Hz)"},
-    {"method", BS_P_STRING, "periodogram", 0, "periodogram (whole record) or welch (averaged segments)"},
+    {"method", BS_P_STRING, "periodogram", 0, "periodogram (one transform) or welch (segments)"},
     {"window", BS_P_STRING, "rectangular", 0, "rectangular, hann, hamming or blackman"},
     {"segment", BS_P_NUMBER, "256", 0, "welch: samples per segment (>= 8)"},
     {"overlap", BS_P_NUMBER, "0.5", 0, "welch: overlap of segments, a fraction in [0, 1)"},
@@ -76,7 +77,7 @@ typedef struct {
     long n;                    /* samples recorded                          */
     double *samples;           /* width x capacity, one element per row     */
     long nfft;                 /* transform length M (the plan's)           */
-    long array_size;           /* doubles in `in`, `weights`; M <= it        */
+    long array_size;           /* doubles in `in` and `weights`; M <= it    */
     double *in;                /* FFTW input: windowed, zero-padded samples */
     fftw_complex *out;         /* FFTW output: array_size/2 + 1 bins        */
     double *weights;           /* window values for one transform           */
@@ -185,14 +186,14 @@ static int init(bs_ctx *c)
     long length = method == M_WELCH ? (long)p[P_SEGMENT].num : expected;
     long nfft = p[P_NFFT].n ? (long)p[P_NFFT].num : length;
     if (expected == 0)
-        return bs_block_error(c, "no samples to analyse: start %g is not before the stop time %g",
-                        start, t1);
+        return bs_block_error(c, "no samples to analyse: start %g is not before the "
+                              "stop time %g", start, t1);
     if (expected < length)
-        return bs_block_error(c, "segment %ld is longer than the record (%ld samples from %g to %g)",
-                        length, expected, start, t1);
+        return bs_block_error(c, "segment %ld is longer than the record (%ld samples "
+                              "from %g to %g)", length, expected, start, t1);
     if (nfft < length)
-        return bs_block_error(c, "nfft %ld is shorter than the record (%ld samples from %g to %g): "
-                        "it can only zero-pad", nfft, length, start, t1);
+        return bs_block_error(c, "nfft %ld is shorter than the record (%ld samples "
+                              "from %g to %g): it can only zero-pad", nfft, length, start, t1);
     if (nfft > INT_MAX)
         return bs_block_error(c, "a transform of %ld samples is too long", nfft);
 
@@ -328,13 +329,14 @@ static int finish(bs_ctx *c)
     if (d->method == M_PERIODOGRAM && count > 0 && length != d->nfft) {
         if (c->p[P_NFFT].n && length > d->nfft)
             return bs_block_error(c, "the record has %ld samples, more than nfft (%ld)",
-                            length, d->nfft);
+                                  length, d->nfft);
         if (!c->p[P_NFFT].n) {          /* a record of another length than planned */
             fftw_destroy_plan(d->plan);
             d->nfft = length;
             d->plan = fftw_plan_dft_r2c_1d((int)d->nfft, d->in, d->out, FFTW_ESTIMATE);
             if (!d->plan)
-                return bs_block_error(c, "FFTW could not plan a transform of %ld samples", length);
+                return bs_block_error(c, "FFTW could not plan a transform of %ld samples",
+                                      length);
         }
     }
     double u = 0.0;
@@ -358,8 +360,8 @@ static int finish(bs_ctx *c)
     if (count == 0) {
         int quiet = bs_run_partial(c);      /* an interrupted run says so itself */
         if (!quiet && d->method == M_WELCH)
-            bs_block_warning(c, "no spectrum: %ld samples recorded, fewer than one segment (%ld)",
-                       d->n, length);
+            bs_block_warning(c, "no spectrum: %ld samples recorded, fewer than one "
+                             "segment (%ld)", d->n, length);
         else if (!quiet)
             bs_block_warning(c, "no spectrum: no samples recorded");
         return bs_file_commit(c, f);

@@ -28,7 +28,7 @@ enum { P_INPUTS, P_LABELS, P_FILE };
 
 static const bs_param_spec params[] = {
     {"inputs", BS_P_NUMBER, "1", 0, "number of input ports (in1..inN), each any width"},
-    {"labels", BS_P_STRINGS, NULL, 0, "one column name per input element (default: the drivers' names)"},
+    {"labels", BS_P_STRINGS, NULL, 0, "one name per input element (default: the drivers' names)"},
     {"file", BS_P_STRING, NULL, 0, "output CSV file (default: <block name>.csv)"},
     {NULL}
 };
@@ -82,8 +82,9 @@ static int widths(bs_setup *s)
     for (int i = 0; i < (int)bs_setup_param(s, P_INPUTS)->num; i++)
         total += bs_input_width(s, i);
     if (labels->n != total)
-        return bs_setup_error(s, labels, "labels has %d names but the inputs carry %d signals",
-                              labels->n, total);
+        return bs_setup_error(s, labels, "labels has %d name%s but the inputs carry %d "
+                              "signal%s", labels->n, labels->n == 1 ? "" : "s",
+                              total, total == 1 ? "" : "s");
     return 0;
 }
 
@@ -111,7 +112,7 @@ static int init(bs_ctx *c)
         if (!d->rows) {
             release(c);
             return bs_block_error(c, "out of memory for %ld samples of %d signals",
-                            d->capacity, d->row_size - 1);
+                                  d->capacity, d->row_size - 1);
         }
     }
     const char *file = c->p[P_FILE].str;

@@ -1,7 +1,9 @@
 /*
  * transfer_function.c -- y = N(s)/D(s) u for scalar u and y.
  *
- * num and den arrive highest power first with leading zeros trimmed.
+ * num and den arrive highest power first: trimmed when written in s, as
+ * written when given as lists.  Leading zeros of num are skipped; a zero
+ * leading coefficient of den is an error (the order would be ambiguous).
  * Dividing through by den's leading coefficient gives
  *
  *   G(s) = (b0 s^n + b1 s^(n-1) + ... + bn) / (s^n + a1 s^(n-1) + ... + an)
@@ -42,11 +44,20 @@ typedef struct {
     double coef[];     /* [0, n): a_(n-k) for state k; [n, 2n): output row  */
 } tf_data;
 
+/* Number of coefficients of num after its leading zeros (at least 1). */
+static int num_length(const bs_value *num)
+{
+    int lead = 0;
+    while (lead < num->n - 1 && num->v[lead] == 0.0)
+        lead++;
+    return num->n - lead;
+}
+
 /* Normalised numerator coefficient b_i (0 <= i <= n), padded with zeros. */
 static double b_coef(const bs_value *num, const bs_value *den, int i)
 {
-    int pad = den->n - num->n;
-    return i < pad ? 0.0 : num->v[i - pad] / den->v[0];
+    int pad = den->n - num_length(num);
+    return i < pad ? 0.0 : num->v[num->n - den->n + i] / den->v[0];
 }
 
 static int setup(bs_setup *s)
@@ -54,13 +65,20 @@ static int setup(bs_setup *s)
     const bs_value *num = bs_setup_param(s, P_NUM);
     const bs_value *den = bs_setup_param(s, P_DEN);
     const bs_value *x0 = bs_setup_param(s, P_X0);
-    if (den->n == 0 || den->v[0] == 0.0)
+    int den_zero = 1;
+    for (int i = 0; i < den->n; i++)
+        den_zero &= den->v[i] == 0.0;
+    if (den->n == 0 || den_zero)
         return bs_setup_error(s, den, "the denominator is zero");
+    if (den->v[0] == 0.0)
+        return bs_setup_error(s, den, "the leading denominator coefficient is zero "
+                              "(write den without leading zeros)");
     if (num->n == 0)
         return bs_setup_error(s, num, "the numerator is empty");
-    if (num->n > den->n)
+    if (num_length(num) > den->n)
         return bs_setup_error(s, num, "improper transfer function: numerator degree %d "
-                              "exceeds denominator degree %d", num->n - 1, den->n - 1);
+                              "exceeds denominator degree %d", num_length(num) - 1,
+                              den->n - 1);
     if (x0->n != 0 && x0->n != den->n - 1)
         return bs_setup_error(s, x0, "x0 has %d elements but the transfer function "
                               "has order %d", x0->n, den->n - 1);

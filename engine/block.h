@@ -75,8 +75,10 @@ typedef struct {
     int rows, cols;           /* shape: number 1x1, vector n x 1,
                                  matrix rows x cols, poly 1 x n             */
     const double *v;          /* elements, row-major; poly: coefficients,
-                                 highest power first, leading one nonzero
-                                 unless the polynomial is zero              */
+                                 highest power first -- as written for a
+                                 list (leading zeros kept), trimmed for an
+                                 expression in s (the zero polynomial is
+                                 {0})                                       */
     double num;               /* v[0], or 0 when n == 0                     */
     const char *str;          /* BS_P_STRING text (NULL if absent)          */
     const char *const *strs;  /* BS_P_STRINGS texts                         */

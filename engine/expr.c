@@ -203,6 +203,8 @@ const char *bs_closest_name(const char *word, const char *const *candidates, siz
     if (!word || !candidates)
         return NULL;
     size_t length = strlen(word);
+    if (length < 2)
+        return NULL; /* any one-letter name is one edit from every other */
     size_t limit = (length / 3 > 1 ? length / 3 : 1) + 1;
     const char *best = NULL;
     size_t best_distance = limit + 1;

@@ -51,7 +51,8 @@ int bs_expr_eval_poly(const char *text, const bs_vars *vars, const char *var,
                       double **coef, int *n, bs_expr_error *err);
 
 /* Edit-distance suggestion: the candidate closest to word, or NULL if none
-   is close enough to be a plausible typo (distance <= max(1, len/3)+1). */
+   is close enough to be a plausible typo (distance <= max(1, len/3)+1;
+   never for one-letter words). */
 const char *bs_closest_name(const char *word, const char *const *candidates,
                             size_t n);
 

@@ -102,7 +102,7 @@ static int expr_node(bs_model *m, yaml_document_t *d, int node, yaml_node_t **ou
 
 int bs_yaml_eval(bs_model *m, yaml_document_t *d, int node, double *out, bs_error *err)
 {
-    yaml_node_t *n;
+    yaml_node_t *n = NULL;
     if (expr_node(m, d, node, &n, err))
         return BS_E_MODEL;
     bs_expr_error e;
@@ -116,7 +116,7 @@ int bs_yaml_eval(bs_model *m, yaml_document_t *d, int node, double *out, bs_erro
 int bs_yaml_eval_poly(bs_model *m, yaml_document_t *d, int node, double **coef, int *nc,
                       bs_error *err)
 {
-    yaml_node_t *n;
+    yaml_node_t *n = NULL;
     if (expr_node(m, d, node, &n, err))
         return BS_E_MODEL;
     bs_expr_error e;
@@ -140,6 +140,32 @@ static int valid_name(const char *s)
 }
 
 static const char *const reserved_names[] = {"pi", "e", "s", NULL};
+
+/* Say which parameter an error belongs to; a name defined further down is
+   the usual cause of "unknown name", so say so. */
+static void explain_parameter_error(yaml_document_t *d, yaml_node_t *n, yaml_node_pair_t *at,
+                                    const char *name, bs_error *err)
+{
+    char msg[sizeof err->message], unknown[128] = "";
+    const char *prefix = "unknown name '";
+    if (strncmp(err->message, prefix, strlen(prefix)) == 0) {
+        const char *s = err->message + strlen(prefix);
+        size_t len = strcspn(s, "'");
+        if (len < sizeof unknown)
+            memcpy(unknown, s, len), unknown[len] = 0;
+    }
+    for (yaml_node_pair_t *p = at + 1; unknown[0] && p < n->data.mapping.pairs.top; p++) {
+        const char *later = bs_yaml_scalar(bs_yaml_node(d, p->key));
+        if (later && strcmp(later, unknown) == 0) {
+            snprintf(msg, sizeof msg, "parameter '%s': '%s' is defined below it; a parameter "
+                     "may only use the ones above it", name, unknown);
+            memcpy(err->message, msg, sizeof msg);
+            return;
+        }
+    }
+    snprintf(msg, sizeof msg, "parameter '%s': %.900s", name, err->message);
+    memcpy(err->message, msg, sizeof msg);
+}
 
 static int load_parameters(bs_model *m, yaml_document_t *d, yaml_node_t *n,
                            const bs_override *ov, int n_ov, bs_error *err)
@@ -188,6 +214,7 @@ static int load_parameters(bs_model *m, yaml_document_t *d, yaml_node_t *n,
                 break;
             }
         } else if ((rc = bs_yaml_eval(m, d, p->value, &value, err)) != 0) {
+            explain_parameter_error(d, n, p, name, err);
             break;
         }
         if (bs_vars_set(m->vars, name, value)) {

@@ -47,25 +47,25 @@ static int parse_numbers(bs_model *m, yaml_document_t *d, int node, const bs_par
     } else if (n->type == YAML_SEQUENCE_NODE) {
         int len = seq_len(n);
         if (len == 0) {
-            bs_yaml_error(m, n, err, "parameter '%s': empty list", sp->name);
+            bs_yaml_error(m, n, err, "empty list");
             return BS_E_MODEL;
         }
         yaml_node_t *first = bs_yaml_node(d, n->data.sequence.items.start[0]);
         if (first->type == YAML_SEQUENCE_NODE) { /* list of rows */
             if (sp->kind != BS_P_MATRIX)
-                return bs_yaml_error(m, n, err, "parameter '%s': expected a list of numbers, "
-                                     "not a list of lists", sp->name);
+                return bs_yaml_error(m, n, err, "expected a list of numbers, "
+                                     "not a list of lists");
             rows = len;
             cols = seq_len(first);
             if (cols == 0)
-                return bs_yaml_error(m, first, err, "parameter '%s': empty row", sp->name);
+                return bs_yaml_error(m, first, err, "empty row");
             if (!(buf = malloc((size_t)rows * (size_t)cols * sizeof *buf)))
                 return nomem(m, err);
             for (int r = 0; r < rows; r++) {
                 yaml_node_t *row = bs_yaml_node(d, n->data.sequence.items.start[r]);
                 if (row->type != YAML_SEQUENCE_NODE || seq_len(row) != cols) {
-                    bs_yaml_error(m, row, err, "parameter '%s': row %d has %d elements, "
-                                  "row 1 has %d", sp->name, r + 1,
+                    bs_yaml_error(m, row, err, "row %d has %d elements, "
+                                  "row 1 has %d", r + 1,
                                   row->type == YAML_SEQUENCE_NODE ? seq_len(row) : 1, cols);
                     goto fail;
                 }
@@ -80,14 +80,14 @@ static int parse_numbers(bs_model *m, yaml_document_t *d, int node, const bs_par
                 goto fail;
         }
     } else {
-        return bs_yaml_error(m, n, err, "parameter '%s': expected a number or a list", sp->name);
+        return bs_yaml_error(m, n, err, "expected a number or a list");
     }
     if (sp->kind == BS_P_VECTOR) {
         rows = rows * cols;
         cols = 1;
     }
     if (sp->kind == BS_P_NUMBER && rows * cols != 1) {
-        bs_yaml_error(m, n, err, "parameter '%s': expected one number, got a list", sp->name);
+        bs_yaml_error(m, n, err, "expected one number, got a list");
         goto fail;
     }
     v->v = buf;
@@ -118,14 +118,10 @@ static int parse_poly(bs_model *m, yaml_document_t *d, int node, const bs_param_
             free(buf);
             return BS_E_MODEL;
         }
-        int lead = 0; /* trim leading zeros, keep one */
-        while (lead < len - 1 && buf[lead] == 0.0)
-            lead++;
-        memmove(buf, buf + lead, (size_t)(len - lead) * sizeof *buf);
-        len -= lead;
+        /* kept as written: a zero leading coefficient is the block's to judge */
     } else {
-        return bs_yaml_error(m, n, err, "parameter '%s': expected a coefficient list "
-                             "(highest power first) or a polynomial in s", sp->name);
+        return bs_yaml_error(m, n, err, "expected a coefficient list "
+                             "(highest power first) or a polynomial in s");
     }
     v->v = buf;
     v->rows = 1;
@@ -141,7 +137,7 @@ static int parse_strings(bs_model *m, yaml_document_t *d, int node, const bs_par
     if (sp->kind == BS_P_STRING || n->type == YAML_SCALAR_NODE) {
         const char *s = bs_yaml_scalar(n);
         if (!s)
-            return bs_yaml_error(m, n, err, "parameter '%s': expected text", sp->name);
+            return bs_yaml_error(m, n, err, "expected text");
         if (sp->kind == BS_P_STRING) {
             if (!(v->str = strdup(s)))
                 return nomem(m, err);
@@ -151,7 +147,7 @@ static int parse_strings(bs_model *m, yaml_document_t *d, int node, const bs_par
     }
     int len = n->type == YAML_SCALAR_NODE ? 1 : n->type == YAML_SEQUENCE_NODE ? seq_len(n) : -1;
     if (len < 1)
-        return bs_yaml_error(m, n, err, "parameter '%s': expected a list of texts", sp->name);
+        return bs_yaml_error(m, n, err, "expected a list of texts");
     char **strs = calloc((size_t)len + 1, sizeof *strs);
     if (!strs)
         return nomem(m, err);
@@ -162,8 +158,7 @@ static int parse_strings(bs_model *m, yaml_document_t *d, int node, const bs_par
                                                      : bs_yaml_node(d, n->data.sequence.items.start[i]);
         const char *s = bs_yaml_scalar(e);
         if (!s)
-            return bs_yaml_error(m, e, err, "parameter '%s': element %d is not text", sp->name,
-                                 i + 1);
+            return bs_yaml_error(m, e, err, "element %d is not text", i + 1);
         if (!(strs[i] = strdup(s)))
             return nomem(m, err);
     }
@@ -252,7 +247,7 @@ int bs_params_resolve(bs_model *m, bs_block *b, yaml_document_t *d, int mapping_
             rc = parse_fallback(m, b, sp, v, err);
         }
         if (rc) {
-            if (node && err->message[0] && !strstr(err->message, "parameter '")) {
+            if (node && strncmp(err->message, "block '", 7) != 0) {
                 /* say which parameter an expression error belongs to */
                 char msg[sizeof err->message];
                 snprintf(msg, sizeof msg, "%s", err->message);

@@ -294,7 +294,7 @@ void test_expr_name_errors(void)
     ERROR("amss", v, 0, "unknown name 'amss' (did you mean 'mass'?)");
     ERROR("1 + pie", v, 4, "unknown name 'pie' (did you mean 'pi'?)");
     ERROR("zzzzzz", v, 0, "unknown name 'zzzzzz'");
-    ERROR("s + 1", NULL, 0, "unknown name 's' (did you mean 'e'?)");  /* no variable in numbers */
+    ERROR("s + 1", NULL, 0, "unknown name 's'");  /* no variable in numbers */
     ERROR("2*sinn(1)", v, 2, "unknown function 'sinn' (did you mean 'sin'?)");
     ERROR("sqr(4)", v, 0, "unknown function 'sqr' (did you mean 'sqrt'?)");
     ERROR("frobnicate(4)", v, 0, "unknown function 'frobnicate'");
@@ -357,7 +357,7 @@ void test_expr_closest_name(void)
     CHECK_STR(bs_closest_name("abcdef", six, 1), "abcxyz");    /* distance 3 */
     CHECK(bs_closest_name("abcdef", far, 1) == NULL);          /* distance 4 */
     const char *const one[] = {"xy"};
-    CHECK_STR(bs_closest_name("a", one, 1), "xy");             /* len 1: limit 2 */
+    CHECK(bs_closest_name("a", one, 1) == NULL);               /* one letter: never */
     const char *const three[] = {"xyz"};
     CHECK(bs_closest_name("a", three, 1) == NULL);             /* distance 3 */
 }
@@ -442,7 +442,7 @@ void test_expr_poly_errors(void)
     POLY_ERROR("max(1, 2*s)", v, 7, "cannot take max of a polynomial in s");
     POLY_ERROR("(s^64)^4*s^64", v, 8, "polynomial degree 320 exceeds the limit of 256");
     POLY_ERROR("k3*s", v, 0, "unknown name 'k3' (did you mean 'k1'?)");
-    POLY_ERROR("t + 1", NULL, 0, "unknown name 't' (did you mean 's'?)");
+    POLY_ERROR("t + 1", NULL, 0, "unknown name 't'");
     POLY_ERROR("(s + 1", v, 6, "expected ')'");
     POLY_ERROR("s^2 + #", v, 6, "unexpected character '#'");
     POLY_ERROR("1e300*s^2*1e300", v, 9, "result is not finite");

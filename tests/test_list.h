@@ -36,6 +36,8 @@ X(test_sinks_scope_labels)
 /* engine: loading, scheduling, solver: test_engine.c */
 
 /* bad models: test_bad.c */
+X(test_bad_models)
+X(test_bad_overrides)
 
 /* command line: test_cli.c */
 

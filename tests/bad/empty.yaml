@@ -1,0 +1,2 @@
+# expect: the model file is empty
+# nothing here

@@ -1,0 +1,3 @@
+# expect: 2:1: expected a mapping with 'blocks' and 'connections'
+- just
+- a list

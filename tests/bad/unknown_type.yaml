@@ -1,0 +1,9 @@
+# expect: 6:11: block 'acc': unknown block type 'intgrator' (did you mean 'integrator'?)
+blocks:
+  src:
+    type: constant
+  acc:
+    type: intgrator
+connections:
+  - from: src
+    to: acc
