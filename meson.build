@@ -66,7 +66,7 @@ blocksim_dep = declare_dependency(link_with : libblocksim,
   include_directories : engine_inc,
   dependencies : [m_dep, yaml_dep, fftw_dep, sundials_dep])
 
-blocksim_exe = executable('blocksim', 'tools/blocksim.c',
+blocksim_exe = executable('blocksim', 'tools/blocksim.c', 'tools/cli.c',
   dependencies : [blocksim_dep], install : true)
 
 subdir('tests')

@@ -20,8 +20,8 @@
 
 #include "block.h"
 #include "blocksim.h"
+#include "cli.h"
 
-#define MAX_OVERRIDES 128
 
 static const char usage[] =
     "usage: blocksim run MODEL [-p name=value]... [--stop-time T] [--out DIR]\n"
@@ -54,7 +54,7 @@ static void on_sigint(int sig)
 
 typedef struct {
     const char *command, *model, *out_dir, *type;
-    bs_override ov[MAX_OVERRIDES];
+    bs_override ov[BS_CLI_MAX_OVERRIDES];
     int n_ov;
     double stop_time;
     int json, stats;
@@ -80,14 +80,8 @@ static int parse_args(int argc, char **argv, options *o)
         if (strcmp(a, "-p") == 0 || strcmp(a, "--param") == 0) {
             if (!has_value)
                 return bad_usage("%s needs name=value", a);
-            char *eq = strchr(argv[++i], '=');
-            if (!eq || eq == argv[i] || !eq[1])
-                return bad_usage("-p %s: expected name=value", argv[i]);
-            if (o->n_ov == MAX_OVERRIDES)
-                return bad_usage("too many -p options (at most %s)", "128");
-            *eq = 0;
-            o->ov[o->n_ov].name = argv[i];
-            o->ov[o->n_ov++].value = eq + 1;
+            if (bs_cli_override(argv[++i], o->ov, &o->n_ov))
+                return 2;
         } else if (strcmp(a, "--stop-time") == 0) {
             char *end;
             if (!has_value)
@@ -116,31 +110,6 @@ static int parse_args(int argc, char **argv, options *o)
 
 /* ---- JSON ------------------------------------------------------------------ */
 
-static void json_string(FILE *f, const char *s)
-{
-    fputc('"', f);
-    for (; s && *s; s++) {
-        unsigned char ch = (unsigned char)*s;
-        if (ch == '"' || ch == '\\')
-            fprintf(f, "\\%c", ch);
-        else if (ch == '\n')
-            fputs("\\n", f);
-        else if (ch < 0x20)
-            fprintf(f, "\\u%04x", ch);
-        else
-            fputc(ch, f);
-    }
-    fputc('"', f);
-}
-
-static void json_number(FILE *f, double v)
-{
-    if (isfinite(v))
-        fprintf(f, "%.10g", v);
-    else
-        fputs("null", f);
-}
-
 static int same(const char *a, const char *b)
 {
     return (a == NULL && b == NULL) || (a && b && strcmp(a, b) == 0);
@@ -167,7 +136,7 @@ static void print_stats_json(FILE *f, const bs_solver_stats *st)
                "\"nonlinear_iters\": %ld, \"convergence_fails\": %ld, \"last_step\": ",
             st->steps, st->rhs_evals, st->rhs_evals_jacobian, st->jacobian_evals,
             st->linear_setups, st->error_test_fails, st->nonlinear_iters, st->convergence_fails);
-    json_number(f, st->last_step);
+    bs_json_number(f, st->last_step);
     fputc('}', f);
 }
 
@@ -175,14 +144,14 @@ static void print_json(FILE *f, const char *model, const bs_model *m, const bs_r
                        int rc, const bs_error *err)
 {
     fprintf(f, "{\"model\": ");
-    json_string(f, model);
+    bs_json_string(f, model);
     fprintf(f, ", \"status\": \"%s\", \"t_end\": ", rc == 0 ? "complete" : "partial");
-    json_number(f, bs_results_t_end(r));
+    bs_json_number(f, bs_results_t_end(r));
     if (rc) {
         char msg[2048];
         bs_error_format(err, msg, sizeof msg);
         fprintf(f, ", \"error\": ");
-        json_string(f, msg);
+        bs_json_string(f, msg);
     }
     fprintf(f, ", \"blocks\": {");
     int n = bs_results_count(r), first_block = 1;
@@ -194,16 +163,16 @@ static void print_json(FILE *f, const char *model, const bs_model *m, const bs_r
         bs_results_entry(r, i, &b, &t, &s, &k, &v);
         fprintf(f, "%s", first_block ? "" : ", ");
         first_block = 0;
-        json_string(f, b);
+        bs_json_string(f, b);
         fprintf(f, ": {\"type\": ");
-        json_string(f, t);
+        bs_json_string(f, t);
         fprintf(f, ", \"files\": [");
         for (int j = 0, nf = 0; j < bs_results_file_count(r); j++) {
             const char *fb;
             const char *path = bs_results_file(r, j, &fb);
             if (strcmp(fb, b) == 0) {
                 fprintf(f, "%s", nf++ ? ", " : "");
-                json_string(f, path);
+                bs_json_string(f, path);
             }
         }
         fprintf(f, "], \"values\": {");
@@ -212,9 +181,9 @@ static void print_json(FILE *f, const char *model, const bs_model *m, const bs_r
             if (strcmp(b2, b) || s2)
                 continue;
             fprintf(f, "%s", nv++ ? ", " : "");
-            json_string(f, k2);
+            bs_json_string(f, k2);
             fprintf(f, ": ");
-            json_number(f, v);
+            bs_json_number(f, v);
         }
         fprintf(f, "}, \"signals\": {");
         for (int j = i, ns = 0; j < n; j++) {
@@ -223,16 +192,16 @@ static void print_json(FILE *f, const char *model, const bs_model *m, const bs_r
                 continue;
             const char *sig = s2;
             fprintf(f, "%s", ns++ ? ", " : "");
-            json_string(f, sig);
+            bs_json_string(f, sig);
             fprintf(f, ": {");
             for (int q = j, nk = 0; q < n; q++) {
                 bs_results_entry(r, q, &b2, &t2, &s2, &k2, &v);
                 if (strcmp(b2, b) || !same(s2, sig))
                     continue;
                 fprintf(f, "%s", nk++ ? ", " : "");
-                json_string(f, k2);
+                bs_json_string(f, k2);
                 fprintf(f, ": ");
-                json_number(f, v);
+                bs_json_number(f, v);
             }
             fputc('}', f);
         }
@@ -243,7 +212,7 @@ static void print_json(FILE *f, const char *model, const bs_model *m, const bs_r
         char msg[2048];
         bs_error_format(bs_model_warning(m, i), msg, sizeof msg);
         fprintf(f, "%s", i ? ", " : "");
-        json_string(f, msg);
+        bs_json_string(f, msg);
     }
     fprintf(f, "], ");
     print_stats_json(f, bs_results_stats(r));
@@ -322,24 +291,9 @@ static void print_stats(FILE *f, const bs_solver_stats *st)
 
 /* ---- Commands ---------------------------------------------------------------- */
 
-static bs_model *load(const options *o)
-{
-    bs_error err;
-    bs_model *m = bs_model_load(o->model, o->ov, o->n_ov, &err);
-    if (!m) {
-        bs_error_print(&err, stderr);
-        return NULL;
-    }
-    for (int i = 0; i < bs_model_warning_count(m); i++) {
-        fprintf(stderr, "warning: ");
-        bs_error_print(bs_model_warning(m, i), stderr);
-    }
-    return m;
-}
-
 static int cmd_run(const options *o)
 {
-    bs_model *m = load(o);
+    bs_model *m = bs_cli_load(o->model, o->ov, o->n_ov);
     if (!m)
         return 2;
     struct sigaction sa = {0};
@@ -376,7 +330,7 @@ static int cmd_run(const options *o)
 
 static int cmd_check(const options *o)
 {
-    bs_model *m = load(o);
+    bs_model *m = bs_cli_load(o->model, o->ov, o->n_ov);
     if (!m)
         return 2;
     printf("%s: ok\n", o->model);
@@ -413,6 +367,16 @@ static int cmd_blocks(const char *type)
     return 0;
 }
 
+/* Commands with their own argument parsing, each in its own file. */
+typedef struct {
+    const char *name;
+    bs_command_fn fn;
+} command;
+
+static const command commands[] = {
+    {NULL, NULL}
+};
+
 int main(int argc, char **argv)
 {
     if (argc < 2) {
@@ -428,6 +392,9 @@ int main(int argc, char **argv)
         printf("blocksim %s\n", BS_VERSION);
         return 0;
     }
+    for (const command *c = commands; c->name; c++)
+        if (strcmp(argv[1], c->name) == 0)
+            return c->fn(argc - 1, argv + 1);
     options o;
     if (parse_args(argc, argv, &o))
         return 2;

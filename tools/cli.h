@@ -1,0 +1,31 @@
+/*
+ * cli.h -- what the blocksim commands share: JSON writing and the common
+ * options (-p name=value, --json).  Each command lives in its own file
+ * under tools/ and is listed once in the command table in blocksim.c.
+ */
+#ifndef BS_CLI_H
+#define BS_CLI_H
+
+#include <stdio.h>
+
+#include "blocksim.h"
+
+#define BS_CLI_MAX_OVERRIDES 128
+
+/* A command: argv[0] is the command name; returns the exit status
+   (0 ok, 1 run failed, 2 bad model or arguments). */
+typedef int (*bs_command_fn)(int argc, char **argv);
+
+void bs_json_string(FILE *f, const char *s);
+void bs_json_number(FILE *f, double v);   /* non-finite: null */
+
+/* Parse "name=value" into ov (argument is modified). 0, or 2 after a message. */
+int bs_cli_override(char *arg, bs_override *ov, int *n_ov);
+
+/* Print "blocksim: <message>\n(see blocksim --help)" and return 2. */
+int bs_cli_usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+/* Load a model, printing its error or warnings; NULL on failure. */
+bs_model *bs_cli_load(const char *path, const bs_override *ov, int n_ov);
+
+#endif
