@@ -1,4 +1,115 @@
-/* test_engine.c -- see test_list.h */
+/*
+ * test_engine.c -- the engine as a whole: schedule, warnings, methods,
+ * stop-time override, reruns, solver failure with partial output.
+ */
 #include <string.h>
+#include <unistd.h>
+
 #include "test.h"
 #include "util.h"
+
+/* Closed form of m x'' + c x' + k x = 0, x(0) = 1, x'(0) = 0 (m=1, c=0.4, k=4). */
+static double damped(double t)
+{
+    double zw = 0.2, wd = sqrt(4.0 - 0.04);
+    return exp(-zw * t) * (cos(wd * t) + zw / wd * sin(wd * t));
+}
+
+/* Blocks written in reverse order: wrong scheduling shows at t = 0 already
+   (the scope would read a signal not yet computed), and the block wired to
+   nothing is a warning, not an error. */
+void test_engine_schedule_order(void)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/tests/models/engine_reverse.yaml", bs_test_srcdir);
+    bs_error err;
+    bs_model *m = bs_model_load(path, NULL, 0, &err);
+    CHECK(m != NULL);
+    if (!m)
+        return;
+    CHECK(bs_model_warning_count(m) == 1);
+    if (bs_model_warning_count(m) == 1) {
+        CHECK_STR(bs_model_warning(m, 0)->message, "block 'lonely' is connected to nothing");
+        CHECK(bs_model_warning(m, 0)->line == 21);
+    }
+    bs_model_free(m);
+    CHECK(bs_test_run("tests/models/engine_reverse.yaml", NULL, "reverse", NULL) == 0);
+    bs_csv *c = bs_csv_read(bs_test_out("reverse", "sc.csv"));
+    int col = bs_csv_col(c, "total");
+    CHECK(col == 1);
+    CHECK(bs_csv_rows(c) == 3);
+    for (int r = 0; r < bs_csv_rows(c); r++)
+        CHECK_CLOSE(bs_csv_get(c, r, col), 3 * 2 * 5 - 5, 0, 0); /* exact arithmetic */
+    bs_csv_free(c);
+}
+
+/* Adams (fixed-point iteration) reaches the same closed form. */
+void test_engine_adams(void)
+{
+    bs_results *r = NULL;
+    CHECK(bs_test_run("tests/models/engine_adams.yaml", NULL, "adams", &r) == 0);
+    bs_csv *c = bs_csv_read(bs_test_out("adams", "sc.csv"));
+    for (double t = 0; t <= 10; t += 0.5)
+        CHECK_CLOSE(bs_csv_at(c, 1, t), damped(t), 0, 1e-8);
+    const bs_solver_stats *st = bs_results_stats(r);
+    CHECK(st->steps > 50 && st->rhs_evals >= st->steps);
+    CHECK(st->jacobian_evals == 0); /* no Newton, no Jacobian */
+    bs_csv_free(c);
+    bs_results_free(r);
+}
+
+/* A stop-time override shortens the run; a second run of the same loaded
+   model starts again from the initial state and gives the same numbers. */
+void test_engine_stop_time_and_rerun(void)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/models/example.yaml", bs_test_srcdir);
+    bs_error err;
+    bs_model *m = bs_model_load(path, NULL, 0, &err);
+    CHECK(m != NULL);
+    if (!m)
+        return;
+    bs_run_options opt = bs_run_defaults();
+    char out[1024];
+    snprintf(out, sizeof out, "%s/rerun", bs_test_tmpdir);
+    opt.out_dir = out;
+    opt.stop_time = 2.5;
+    bs_results *r1 = NULL, *r2 = NULL;
+    CHECK(bs_model_run(m, &opt, &r1, &err) == 0);
+    CHECK(bs_model_run(m, &opt, &r2, &err) == 0);
+    double f1 = NAN, f2 = NAN;
+    CHECK(bs_results_get(r1, "scope", "x", "final", &f1) == 0);
+    CHECK(bs_results_get(r2, "scope", "x", "final", &f2) == 0);
+    CHECK_CLOSE(bs_results_t_end(r1), 2.5, 0, 1e-12);
+    CHECK_CLOSE(f1, damped(2.5), 0, 1e-5); /* the model's own rtol is 1e-8 */
+    CHECK(f1 == f2);
+    CHECK(bs_results_stats(r1)->steps == bs_results_stats(r2)->steps);
+    bs_csv *c = bs_csv_read(bs_test_out("rerun", "scope.csv"));
+    CHECK(bs_csv_rows(c) == 251);
+    bs_csv_free(c);
+    bs_results_free(r1);
+    bs_results_free(r2);
+    bs_model_free(m);
+}
+
+/* x' = x^2 from 1 blows up at t = 1: the run fails with CVODE's flag and
+   the time, keeps the output so far under a .partial name, and leaves no
+   complete-looking file behind. */
+void test_engine_solver_failure(void)
+{
+    bs_results *r = NULL;
+    int rc = bs_test_run("tests/models/engine_blowup.yaml", NULL, "blowup", &r);
+    CHECK(rc == BS_E_SOLVER);
+    CHECK(r && bs_results_partial(r));
+    CHECK(r && bs_results_t_end(r) > 0.9 && bs_results_t_end(r) < 1.0);
+    CHECK(access(bs_test_out("blowup", "sc.csv"), F_OK) != 0);
+    CHECK(access(bs_test_out("blowup", "sc.partial.csv"), F_OK) == 0);
+    bs_csv *c = bs_csv_read(bs_test_out("blowup", "sc.partial.csv"));
+    CHECK(bs_csv_rows(c) > 90);
+    for (int i = 0; i < bs_csv_rows(c); i += 10) { /* the part computed is right */
+        double t = bs_csv_get(c, i, 0);
+        CHECK_CLOSE(bs_csv_get(c, i, 1), 1 / (1 - t), 1e-4, 0);
+    }
+    bs_csv_free(c);
+    bs_results_free(r);
+}

@@ -34,11 +34,20 @@ X(test_sinks_scope)
 X(test_sinks_scope_labels)
 
 /* engine: loading, scheduling, solver: test_engine.c */
+X(test_engine_schedule_order)
+X(test_engine_adams)
+X(test_engine_stop_time_and_rerun)
+X(test_engine_solver_failure)
 
 /* bad models: test_bad.c */
 X(test_bad_models)
 X(test_bad_overrides)
 
 /* command line: test_cli.c */
+X(test_cli_exit_codes)
+X(test_cli_blocks)
+X(test_cli_run_json)
+X(test_cli_solver_failure)
+X(test_cli_interrupt)
 
 /* suspension study against the reference: test_suspension.c */
