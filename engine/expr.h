@@ -28,6 +28,8 @@ bs_vars *bs_vars_new(void);
 void bs_vars_free(bs_vars *v);                      /* NULL is fine */
 int bs_vars_set(bs_vars *v, const char *name, double value); /* 0 or -1 (OOM) */
 int bs_vars_get(const bs_vars *v, const char *name, double *value); /* 0 or -1 */
+/* Same for a name of `length` bytes that need not be NUL-terminated. */
+int bs_vars_getn(const bs_vars *v, const char *name, size_t length, double *value);
 size_t bs_vars_count(const bs_vars *v);
 const char *bs_vars_name(const bs_vars *v, size_t i);   /* insertion order */
 
