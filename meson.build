@@ -39,6 +39,8 @@ engine_src = files(
   'engine/solver.c',
   'engine/sim.c',
   'engine/output.c',
+  'engine/linearize.c',
+  'engine/linalg.c',
 )
 
 blocks_src = files(
@@ -61,13 +63,17 @@ blocks_src = files(
 
 libblocksim = static_library('blocksim', engine_src, blocks_src,
   include_directories : engine_inc,
-  dependencies : [m_dep, yaml_dep, fftw_dep, sundials_dep])
+  dependencies : [m_dep, yaml_dep, fftw_dep, sundials_dep, lapacke_dep])
 
 blocksim_dep = declare_dependency(link_with : libblocksim,
   include_directories : engine_inc,
-  dependencies : [m_dep, yaml_dep, fftw_dep, sundials_dep])
+  dependencies : [m_dep, yaml_dep, fftw_dep, sundials_dep, lapacke_dep])
 
-blocksim_exe = executable('blocksim', 'tools/blocksim.c', 'tools/cli.c',
-  dependencies : [blocksim_dep], install : true)
+plot_src = files('tools/plot.c')
+blocksim_exe = executable('blocksim', 'tools/blocksim.c', 'tools/cli.c', plot_src,
+  'tools/cmd_plot.c', 'tools/cmd_sweep.c', 'tools/sweep_table.c',
+  'tools/cmd_analysis.c', 'tools/cmd_modes.c',
+  dependencies : [blocksim_dep, plplot_dep], install : true)
 
 subdir('tests')
+subdir('bench')

@@ -32,4 +32,5 @@ const bs_block_type bs_clock_block = {
     .setup = setup,
     .widths = widths,
     .output = output,
+    .linear = 1,
 };

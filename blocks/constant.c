@@ -44,4 +44,5 @@ const bs_block_type bs_constant_block = {
     .setup = setup,
     .widths = widths,
     .output = output,
+    .linear = 1,
 };

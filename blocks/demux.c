@@ -106,4 +106,5 @@ const bs_block_type bs_demux_block = {
     .setup = setup,
     .widths = widths,
     .output = output,
+    .linear = 1,
 };

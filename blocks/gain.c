@@ -40,8 +40,14 @@ static void output(bs_ctx *c)
     const double *u = c->u[0];
     double *y = c->y[0];
     if (k->n == 1) {
-        for (int i = 0; i < c->yw[0]; i++)
-            y[i] = k->num * u[i];
+        double g = k->num;
+        int width = c->yw[0];
+        if (width == 1) {            /* the common case: no loop set-up */
+            y[0] = g * u[0];
+            return;
+        }
+        for (int i = 0; i < width; i++)
+            y[i] = g * u[i];
         return;
     }
     for (int r = 0; r < k->rows; r++) {
@@ -60,4 +66,5 @@ const bs_block_type bs_gain_block = {
     .setup = setup,
     .widths = widths,
     .output = output,
+    .linear = 1,
 };

@@ -49,9 +49,15 @@ static int init(bs_ctx *c)
     return 0;
 }
 
+/* Most integrators hold one state: copy it without the set-up of a loop
+   the compiler vectorises (it runs on every right-hand-side evaluation). */
 static void output(bs_ctx *c)
 {
     double *y = c->y[0];
+    if (c->nx == 1) {
+        y[0] = c->x[0];
+        return;
+    }
     for (int i = 0; i < c->nx; i++)
         y[i] = c->x[i];
 }
@@ -59,6 +65,10 @@ static void output(bs_ctx *c)
 static void derivatives(bs_ctx *c)
 {
     const double *u = c->u[0];
+    if (c->nx == 1) {
+        c->dx[0] = u[0];
+        return;
+    }
     for (int i = 0; i < c->nx; i++)
         c->dx[i] = u[i];
 }
@@ -72,4 +82,5 @@ const bs_block_type bs_integrator_block = {
     .init = init,
     .output = output,
     .derivatives = derivatives,
+    .linear = 1,
 };

@@ -68,4 +68,5 @@ const bs_block_type bs_mux_block = {
     .setup = setup,
     .widths = widths,
     .output = output,
+    .linear = 1,
 };

@@ -3,7 +3,11 @@
  *
  * The block samples its input every 1/fs seconds (fs = sample_rate, Hz)
  * and keeps the samples in [start, stop): a record of duration D gives
- * N = D fs samples, so the bins fall on multiples of 1/D Hz.  The buffer
+ * N = D fs samples, so the bins fall on multiples of 1/D Hz.  start
+ * defaults to the run's start time, stop to its stop time; a stop later
+ * than the run's end is the run's end (a shortened run analyses what it
+ * has).  A sample at the stop time itself is not in the record, so a
+ * record [0, 20) at 1000 Hz is exactly 20000 samples.  The buffer
  * is preallocated and the FFTW plan made (FFTW_ESTIMATE) in init; sample()
  * only copies numbers, and finish() runs the transforms.
  *
@@ -31,7 +35,9 @@
  * k >= 1 (k = 0 only when the rest is below 1e-24 of it: a constant);
  * "peak_interp_hz"/"peak_interp_rad_s", the vertex of a parabola through
  * the log density of that bin and its neighbours (the bin itself when a
- * neighbour is below 1e-12 of it); "resolution_hz"/
+ * neighbour is below 1e-12 of it, or above it -- bin 0 can be, since the
+ * peak is sought from k = 1, and the vertex would then leave the bin);
+ * "resolution_hz"/
  * "resolution_rad_s" = fs/M; "mean_square" = sum P fs/M.
  */
 #include <limits.h>
@@ -44,7 +50,7 @@
 #include "block.h"
 
 enum { P_SAMPLE_RATE, P_METHOD, P_WINDOW, P_SEGMENT, P_OVERLAP, P_NFFT, P_DETREND,
-       P_FILE, P_START };
+       P_FILE, P_START, P_STOP };
 
 static const bs_param_spec params[] = {
     {"sample_rate", BS_P_NUMBER, "100", 0, "sampling rate fs (Hz)"},
@@ -56,6 +62,7 @@ static const bs_param_spec params[] = {
     {"detrend", BS_P_STRING, "none", 0, "none, or mean: subtract each segment's mean"},
     {"file", BS_P_STRING, NULL, 0, "output CSV file (default: <block name>.csv)"},
     {"start", BS_P_NUMBER, NULL, 0, "ignore samples before this time (default: the start time)"},
+    {"stop", BS_P_NUMBER, NULL, 0, "ignore samples from this time on (default: the stop time)"},
     {NULL}
 };
 
@@ -112,6 +119,7 @@ static int setup(bs_setup *s)
     const bs_value *detrend = bs_setup_param(s, P_DETREND);
     const bs_value *file = bs_setup_param(s, P_FILE);
     const bs_value *start = bs_setup_param(s, P_START);
+    const bs_value *stop = bs_setup_param(s, P_STOP);
     if (!(rate->num > 0 && isfinite(rate->num)))
         return bs_setup_error(s, rate, "sample_rate must be positive (Hz), not %g", rate->num);
     if (lookup(method_names, method->str) < 0)
@@ -139,6 +147,10 @@ static int setup(bs_setup *s)
         return bs_setup_error(s, file, "file must not be empty");
     if (start->n && !isfinite(start->num))
         return bs_setup_error(s, start, "start must be a finite time, not %g", start->num);
+    if (stop->n && !isfinite(stop->num))
+        return bs_setup_error(s, stop, "stop must be a finite time, not %g", stop->num);
+    if (start->n && stop->n && !(stop->num > start->num))
+        return bs_setup_error(s, stop, "stop %g must be after start %g", stop->num, start->num);
     if (bs_setup_ports(s, 1, 0) < 0)
         return -1;
     bs_setup_input_name(s, 0, "in");
@@ -180,20 +192,21 @@ static int init(bs_ctx *c)
     /* The samples fall at t0 + k/fs: expect those in [start, stop). */
     double t0 = bs_run_t0(c), t1 = bs_run_t1(c);
     double start = p[P_START].n ? p[P_START].num : t0;
+    double stop = p[P_STOP].n ? fmin(p[P_STOP].num, t1) : t1;
     double first = start > t0 ? ceil((start - t0) * fs - 1e-6) : 0;
-    double end = fmin(ceil((t1 - t0) * fs - 1e-6), (double)capacity);
+    double end = fmin(ceil((stop - t0) * fs - 1e-6), (double)capacity);
     long expected = end > first ? (long)(end - first) : 0;
     long length = method == M_WELCH ? (long)p[P_SEGMENT].num : expected;
     long nfft = p[P_NFFT].n ? (long)p[P_NFFT].num : length;
     if (expected == 0)
         return bs_block_error(c, "no samples to analyse: start %g is not before the "
-                              "stop time %g", start, t1);
+                              "stop time %g", start, stop);
     if (expected < length)
         return bs_block_error(c, "segment %ld is longer than the record (%ld samples "
-                              "from %g to %g)", length, expected, start, t1);
+                              "from %g to %g)", length, expected, start, stop);
     if (nfft < length)
         return bs_block_error(c, "nfft %ld is shorter than the record (%ld samples "
-                              "from %g to %g): it can only zero-pad", nfft, length, start, t1);
+                              "from %g to %g): it can only zero-pad", nfft, length, start, stop);
     if (nfft > INT_MAX)
         return bs_block_error(c, "a transform of %ld samples is too long", nfft);
 
@@ -206,7 +219,7 @@ static int init(bs_ctx *c)
     d->detrend = lookup(detrend_names, p[P_DETREND].str);
     d->fs = fs;
     d->t_from = start - 1e-6 / fs;          /* a hair, against rounding in t */
-    d->t_to = t1 - 1e-6 / fs;
+    d->t_to = stop - 1e-6 / fs;
     d->width = c->uw[0];
     d->capacity = capacity;
     d->nfft = nfft;
@@ -298,7 +311,8 @@ static void report_element(bs_ctx *c, const psd *d, const double *density, const
         peak = 0;                           /* nothing but DC: a constant */
     double where = (double)peak;
     if (peak >= 1 && peak + 1 < bins && density[peak - 1] > 1e-12 * density[peak]
-        && density[peak + 1] > 1e-12 * density[peak]) {    /* else: on its bin */
+        && density[peak + 1] > 1e-12 * density[peak]
+        && density[peak - 1] <= density[peak]) {            /* else: on its bin */
         double a = log(density[peak - 1]), b = log(density[peak]), g = log(density[peak + 1]);
         double curvature = a - 2.0 * b + g;
         if (curvature < 0)
@@ -395,4 +409,5 @@ const bs_block_type bs_psd_block = {
     .sample = sample,
     .finish = finish,
     .release = release,
+    .linear = 1,
 };

@@ -10,6 +10,14 @@
  * reads back to the same doubles.  Labels are the drivers' names
  * (bs_input_label) unless the `labels` parameter gives one per signal.
  *
+ * Display units.  `scale` multiplies every recorded value (not t) before
+ * anything else sees it, so the CSV and the summary agree: a bounce in
+ * metres shown in millimetres is scale 1000, unit "mm".  `unit`, when
+ * given, is appended to every label as "<label> [<unit>]" -- the CSV
+ * column, the summary row and the result's signal name alike, e.g.
+ * "fig8_x [mm]" -- so a number is never read without its unit.  Like the
+ * labels, it must not hold a comma, quote or newline.
+ *
  * Results, per signal: "final" (the last value), "min" and "max" over the
  * whole record, and over the steady window -- the samples with
  * t >= t_last - f (t_last - t_first), f = bs_run_steady_fraction --
@@ -24,12 +32,14 @@
 
 #include "block.h"
 
-enum { P_INPUTS, P_LABELS, P_FILE };
+enum { P_INPUTS, P_LABELS, P_FILE, P_SCALE, P_UNIT };
 
 static const bs_param_spec params[] = {
     {"inputs", BS_P_NUMBER, "1", 0, "number of input ports (in1..inN), each any width"},
     {"labels", BS_P_STRINGS, NULL, 0, "one name per input element (default: the drivers' names)"},
     {"file", BS_P_STRING, NULL, 0, "output CSV file (default: <block name>.csv)"},
+    {"scale", BS_P_NUMBER, "1", 0, "multiply recorded values (CSV and summary): 1000 for m -> mm"},
+    {"unit", BS_P_STRING, NULL, 0, "unit of the scaled values: labels become \"name [unit]\""},
     {NULL}
 };
 
@@ -47,6 +57,7 @@ typedef struct {
     long capacity;             /* rows preallocated                         */
     long n_rows;               /* rows recorded                             */
     int row_size;              /* 1 + total input width                     */
+    double scale;              /* recorded value = scale * input            */
     char file[LABEL_SIZE];     /* output file name                          */
 } scope;
 
@@ -55,6 +66,8 @@ static int setup(bs_setup *s)
     const bs_value *inputs = bs_setup_param(s, P_INPUTS);
     const bs_value *labels = bs_setup_param(s, P_LABELS);
     const bs_value *file = bs_setup_param(s, P_FILE);
+    const bs_value *scale = bs_setup_param(s, P_SCALE);
+    const bs_value *unit = bs_setup_param(s, P_UNIT);
     double n = inputs->num;
     if (!(n >= 1 && n <= MAX_INPUTS) || n != floor(n))
         return bs_setup_error(s, inputs, "inputs must be a whole number from 1 to %d, not %g",
@@ -65,6 +78,12 @@ static int setup(bs_setup *s)
                                   "(empty, or has a comma, quote or newline)", labels->strs[i]);
     if (file->str && file->str[0] == '\0')
         return bs_setup_error(s, file, "file must not be empty");
+    if (!(isfinite(scale->num) && scale->num != 0))
+        return bs_setup_error(s, scale, "scale must be a finite, nonzero number, not %g",
+                              scale->num);
+    if (unit->str && (unit->str[0] == '\0' || strpbrk(unit->str, ",\"\r\n")))
+        return bs_setup_error(s, unit, "unit: \"%s\" cannot go into a CSV column name "
+                              "(empty, or has a comma, quote or newline)", unit->str);
     if (bs_setup_ports(s, (int)n, 0) < 0)
         return -1;
     for (int i = 0; i < (int)n; i++)
@@ -104,6 +123,7 @@ static int init(bs_ctx *c)
         return bs_block_error(c, "out of memory");
     c->data = d;
     d->row_size = 1;
+    d->scale = c->p[P_SCALE].num;
     for (int i = 0; i < c->n_in; i++)
         d->row_size += c->uw[i];
     d->capacity = bs_run_max_samples(c);
@@ -134,22 +154,27 @@ static void sample(bs_ctx *c)
     *row++ = c->t;
     for (int i = 0; i < c->n_in; i++)
         for (int j = 0; j < c->uw[i]; j++)
-            *row++ = c->u[i][j];
+            *row++ = d->scale * c->u[i][j];
     d->n_rows++;
 }
 
-/* Name of signal k (0-based over all elements of all ports). */
+/* Name of signal k (0-based over all elements of all ports), with the
+   unit in brackets when there is one. */
 static void signal_label(const bs_ctx *c, int k, char *buf, size_t size)
 {
     const bs_value *labels = &c->p[P_LABELS];
+    const char *unit = c->p[P_UNIT].str;
     if (labels->given) {
         snprintf(buf, size, "%s", labels->strs[k]);
-        return;
+    } else {
+        int port = 0;
+        while (k >= c->uw[port])
+            k -= c->uw[port++];
+        bs_input_label(c, port, k, buf, size);
     }
-    int port = 0;
-    while (k >= c->uw[port])
-        k -= c->uw[port++];
-    bs_input_label(c, port, k, buf, size);
+    size_t len = strlen(buf);
+    if (unit && len < size)
+        snprintf(buf + len, size - len, " [%s]", unit);
 }
 
 /* The summary of column `col` of the recorded rows. */
@@ -224,4 +249,5 @@ const bs_block_type bs_scope_block = {
     .sample = sample,
     .finish = finish,
     .release = release,
+    .linear = 1,
 };

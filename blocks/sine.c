@@ -2,7 +2,8 @@
  * sine.c -- y = bias + amplitude sin(frequency t + phase).
  *
  * A scalar source, smooth in t, so it needs no events.  The frequency is
- * angular (rad/s): 2*pi*f for f in hertz.
+ * angular (rad/s): 2*pi*f for f in hertz.  phasor() describes the sinusoid
+ * to `blocksim freqresp --steady`.
  */
 #include <math.h>
 
@@ -36,6 +37,16 @@ static void output(bs_ctx *c)
                + p[P_AMPLITUDE].num * sin(p[P_FREQUENCY].num * c->t + p[P_PHASE].num);
 }
 
+/* For steady-state analysis: the sinusoid without its bias. */
+static int phasor(const bs_ctx *c, double *omega, double *amplitude, double *phase)
+{
+    const bs_value *p = c->p;
+    *omega = p[P_FREQUENCY].num;
+    *amplitude = p[P_AMPLITUDE].num;
+    *phase = p[P_PHASE].num;
+    return *amplitude != 0.0 && *omega != 0.0;
+}
+
 const bs_block_type bs_sine_block = {
     .name = "sine",
     .summary = "sine source: y = bias + amplitude sin(frequency t + phase)",
@@ -43,4 +54,6 @@ const bs_block_type bs_sine_block = {
     .setup = setup,
     .widths = widths,
     .output = output,
+    .linear = 1,
+    .phasor = phasor,
 };

@@ -151,4 +151,5 @@ const bs_block_type bs_state_space_block = {
     .output = output,
     .derivatives = derivatives,
     .release = release,
+    .linear = 1,
 };

@@ -79,4 +79,5 @@ const bs_block_type bs_step_block = {
     .next_event = next_event,
     .event = event,
     .release = release,
+    .linear = 1,
 };

@@ -92,14 +92,17 @@ static void output(bs_ctx *c)
 {
     const double *factor = c->data;
     double *y = c->y[0];
-    int width = c->yw[0];
-    for (int j = 0; j < width; j++)
-        y[j] = 0.0;
-    for (int i = 0; i < c->n_in; i++) {
-        const double *u = c->u[i];
-        int step = c->uw[i] == 1 ? 0 : 1;   /* 0: expand a scalar */
-        for (int j = 0; j < width; j++)
-            y[j] += factor[i] * u[j * step];
+    const double *const *u = c->u;
+    const int *uw = c->uw;
+    int width = c->yw[0], n = c->n_in;
+    /* element by element, the inputs in port order from 0.0: the same
+       rounding as the sum written out, with the total kept in a register
+       (no zeroing pass, no reloads through y) -- most sums are scalar */
+    for (int j = 0; j < width; j++) {
+        double total = 0.0;
+        for (int i = 0; i < n; i++)
+            total += factor[i] * u[i][uw[i] == 1 ? 0 : j];   /* 1 wide: expand */
+        y[j] = total;
     }
 }
 
@@ -118,4 +121,5 @@ const bs_block_type bs_sum_block = {
     .init = init,
     .output = output,
     .release = release,
+    .linear = 1,
 };

@@ -161,4 +161,5 @@ const bs_block_type bs_transfer_function_block = {
     .output = output,
     .derivatives = derivatives,
     .release = release,
+    .linear = 1,
 };

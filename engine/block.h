@@ -180,6 +180,13 @@ typedef struct bs_block_type {
     void (*sample)(bs_ctx *c);         /* at sample hits, after outputs      */
     int (*finish)(bs_ctx *c);          /* files and results                  */
     void (*release)(bs_ctx *c);        /* free c->data                       */
+    int linear;                        /* 1: output and derivatives are affine
+                                          in (x, u) for fixed t             */
+    int (*phasor)(const bs_ctx *c, double *omega, double *amplitude, double *phase);
+                                       /* a sinusoidal source describes itself:
+                                          y = amplitude sin(omega t + phase)
+                                          (+ bias, ignored); returns 1, or 0
+                                          when it is constant now           */
 } bs_block_type;
 
 /* The registry (blocks/registry.c): NULL-terminated. */

@@ -48,13 +48,22 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
     return s->f(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), s->user);
 }
 
+/* CVODE's name for a return flag (it hands back a malloc'd string). */
+static void flag_name(int flag, char *buf, size_t size)
+{
+    char *name = CVodeGetReturnFlagName(flag);
+    snprintf(buf, size, "%s", name ? name : "unknown flag");
+    free(name);
+}
+
 /* Check a SUNDIALS return flag; name the call when it failed. */
 static int check(int flag, const char *call, bs_error *err)
 {
     if (flag >= 0)
         return 0;
-    return bs_error_set(err, BS_E_SOLVER, "", 0, 0, "%s failed: %s", call,
-                        CVodeGetReturnFlagName(flag));
+    char name[64];
+    flag_name(flag, name, sizeof name);
+    return bs_error_set(err, BS_E_SOLVER, "", 0, 0, "%s failed: %s", call, name);
 }
 
 static int check_ptr(const void *p, const char *call, bs_error *err)
@@ -140,11 +149,13 @@ int bs_solver_advance(bs_solver *s, double tout, double tstop, bs_error *err)
                                      flag == CV_REPTD_RHSFUNC_ERR || flag == CV_UNREC_RHSFUNC_ERR
                                ? "a block produced a value that is not a number"
                                : "see CVODE's message";
+    char name[64];
+    flag_name(flag, name, sizeof name);
     char *nl = strchr(s->last_message, '\n');
     if (nl)
         *nl = 0;
     return bs_error_set(err, BS_E_SOLVER, "", 0, 0, "the solver failed at t = %.10g: %s: %s%s%s%s",
-                        t, CVodeGetReturnFlagName(flag), hint,
+                        t, name, hint,
                         s->last_message[0] ? " (CVODE: " : "", s->last_message,
                         s->last_message[0] ? ")" : "");
 }

@@ -13,17 +13,6 @@
 #include "test.h"
 #include "util.h"
 
-/* Run "blocksim ARGS" in the source tree; stdout and stderr into files.
-   Returns the exit status (or -1). */
-static int run_cli(const char *args, const char *tag)
-{
-    char cmd[4096];
-    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' %s >'%s/%s.out' 2>'%s/%s.err'", bs_test_srcdir,
-             bs_test_blocksim, args, bs_test_tmpdir, tag, bs_test_tmpdir, tag);
-    int st = system(cmd);
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
 /* First line of tmpdir/tag.ext, or "" */
 static const char *first_line(const char *tag, const char *ext)
 {
@@ -55,27 +44,27 @@ static int file_contains(const char *path, const char *needle)
 
 void test_cli_exit_codes(void)
 {
-    CHECK(run_cli("--version", "version") == 0);
+    CHECK(bs_test_cli("--version", "version") == 0);
     CHECK_STR(first_line("version", "out"), "blocksim " BS_VERSION);
-    CHECK(run_cli("--help", "help") == 0);
-    CHECK(run_cli("", "noargs") == 2);
-    CHECK(run_cli("frobnicate", "unknown") == 2);
-    CHECK(run_cli("run", "nomodel") == 2);
-    CHECK(run_cli("run models/example.yaml --bogus", "bogus") == 2);
-    CHECK(run_cli("run models/example.yaml -p k", "badp") == 2);
-    CHECK(run_cli("run tests/bad/unknown_param.yaml", "badmodel") == 2);
+    CHECK(bs_test_cli("--help", "help") == 0);
+    CHECK(bs_test_cli("", "noargs") == 2);
+    CHECK(bs_test_cli("frobnicate", "unknown") == 2);
+    CHECK(bs_test_cli("run", "nomodel") == 2);
+    CHECK(bs_test_cli("run models/example.yaml --bogus", "bogus") == 2);
+    CHECK(bs_test_cli("run models/example.yaml -p k", "badp") == 2);
+    CHECK(bs_test_cli("run tests/bad/unknown_param.yaml", "badmodel") == 2);
     CHECK_STR(first_line("badmodel", "err"),
               "tests/bad/unknown_param.yaml:5:5: block 'road' (sine): unknown key 'amplitde' "
               "(did you mean 'amplitude'?)");
-    CHECK(run_cli("run no/such/model.yaml", "missing") == 2);
+    CHECK(bs_test_cli("run no/such/model.yaml", "missing") == 2);
     CHECK_STR(first_line("missing", "err"), "no/such/model.yaml: cannot open: No such file or directory");
-    CHECK(run_cli("check models/example.yaml", "check") == 0);
+    CHECK(bs_test_cli("check models/example.yaml", "check") == 0);
     CHECK_STR(first_line("check", "out"), "models/example.yaml: ok");
 }
 
 void test_cli_blocks(void)
 {
-    CHECK(run_cli("blocks", "blocks") == 0);
+    CHECK(bs_test_cli("blocks", "blocks") == 0);
     char path[1024];
     snprintf(path, sizeof path, "%s/blocks.out", bs_test_tmpdir);
     const char *types[] = {"constant", "step", "sine", "clock", "gain", "sum", "product",
@@ -83,10 +72,10 @@ void test_cli_blocks(void)
                            "scope", "psd"};
     for (size_t i = 0; i < sizeof types / sizeof types[0]; i++)
         CHECK(file_contains(path, types[i]));
-    CHECK(run_cli("blocks sine", "sine") == 0);
+    CHECK(bs_test_cli("blocks sine", "sine") == 0);
     snprintf(path, sizeof path, "%s/sine.out", bs_test_tmpdir);
     CHECK(file_contains(path, "amplitude") && file_contains(path, "frequency"));
-    CHECK(run_cli("blocks sinus", "sinus") == 2);
+    CHECK(bs_test_cli("blocks sinus", "sinus") == 2);
 }
 
 void test_cli_run_json(void)
@@ -94,7 +83,7 @@ void test_cli_run_json(void)
     char args[2048];
     snprintf(args, sizeof args, "run models/example.yaml --json --stats --out '%s/cli-json'",
              bs_test_tmpdir);
-    CHECK(run_cli(args, "json") == 0);
+    CHECK(bs_test_cli(args, "json") == 0);
     char path[1024];
     snprintf(path, sizeof path, "%s/json.out", bs_test_tmpdir);
     CHECK(file_contains(path, "{\"model\": \"models/example.yaml\", \"status\": \"complete\""));
@@ -108,7 +97,7 @@ void test_cli_solver_failure(void)
     char args[2048];
     snprintf(args, sizeof args, "run tests/models/engine_blowup.yaml --out '%s/cli-blowup'",
              bs_test_tmpdir);
-    CHECK(run_cli(args, "blowup") == 1);
+    CHECK(bs_test_cli(args, "blowup") == 1);
     CHECK(strncmp(first_line("blowup", "err"), "the solver failed at t = 0.9", 28) == 0);
     char path[1024];
     snprintf(path, sizeof path, "%s/blowup.out", bs_test_tmpdir);

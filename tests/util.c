@@ -3,6 +3,7 @@
  */
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
 
 #include "test.h"
 #include "util.h"
@@ -52,6 +53,21 @@ int bs_test_run(const char *model, const char *const *overrides, const char *tag
         bs_results_free(r);
     bs_model_free(m);
     return rc;
+}
+
+int bs_test_cli(const char *args, const char *tag)
+{
+    const char *fmt = "cd '%s' && '%s' %s >'%s/%s.out' 2>'%s/%s.err'";
+    size_t len = strlen(fmt) + strlen(bs_test_srcdir) + strlen(bs_test_blocksim) + strlen(args) +
+                 2 * (strlen(bs_test_tmpdir) + strlen(tag)) + 1;
+    char *cmd = malloc(len);
+    if (!cmd)
+        return -1;
+    snprintf(cmd, len, fmt, bs_test_srcdir, bs_test_blocksim, args, bs_test_tmpdir, tag,
+             bs_test_tmpdir, tag);
+    int st = system(cmd);
+    free(cmd);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
 const char *bs_test_out(const char *tag, const char *file)

@@ -14,6 +14,11 @@
 int bs_test_run(const char *model, const char *const *overrides, const char *tag,
                 bs_results **res);
 
+/* Run "blocksim ARGS" in the source tree (ARGS as a shell would split
+   them), its stdout and stderr into tmpdir/TAG.out and tmpdir/TAG.err.
+   Returns its exit status, or -1 if it did not exit normally. */
+int bs_test_cli(const char *args, const char *tag);
+
 /* Path of a file written by test run `tag`: tmpdir/tag/file (static buffer). */
 const char *bs_test_out(const char *tag, const char *file);
 

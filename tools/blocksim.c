@@ -2,7 +2,9 @@
  * blocksim.c -- the command-line program.
  *
  *   blocksim run MODEL [-p name=value]... [--stop-time T] [--out DIR]
- *                      [--json] [--stats]
+ *                      [--json] [--stats] [--plot]
+ *   blocksim plot CSV... [--out DIR] [--title T] [--size WxH]
+ *   blocksim sweep MODEL --param NAME=VALUES... --metric KIND:BLOCK[.SIGNAL]... [...]
  *   blocksim check MODEL [-p name=value]...
  *   blocksim blocks [TYPE]
  *   blocksim --help | --version
@@ -21,11 +23,18 @@
 #include "block.h"
 #include "blocksim.h"
 #include "cli.h"
+#include "plot.h"
 
 
 static const char usage[] =
     "usage: blocksim run MODEL [-p name=value]... [--stop-time T] [--out DIR]\n"
-    "                          [--json] [--stats]\n"
+    "                          [--json] [--stats] [--plot]\n"
+    "       blocksim plot CSV... [--out DIR] [--title T] [--size WxH]\n"
+    "       blocksim sweep MODEL --param NAME=VALUES... [--tie NAME=EXPR]...\n"
+    "                      --metric KIND:BLOCK[.SIGNAL]... [-p name=value]...\n"
+    "                      [--jobs N] [--shard K/N] [--out DIR] [--csv FILE] [--json]\n"
+    "       blocksim sweep --merge FILE... [--csv FILE] [--json]\n"
+    "       blocksim linearize|modes|tf|freqresp MODEL ...  (blocksim COMMAND --help)\n"
     "       blocksim check MODEL [-p name=value]...\n"
     "       blocksim blocks [TYPE]\n"
     "       blocksim --help | --version\n"
@@ -34,6 +43,13 @@ static const char usage[] =
     "           and a summary is printed (JSON with --json)\n"
     "  check    load and check MODEL and print the block schedule\n"
     "  blocks   list the block types, or describe one\n"
+    "  plot     draw CSV files (scope, psd, sweep) as NAME.png and NAME.svg\n"
+    "  sweep    run MODEL over a grid of parameter values, in parallel, and\n"
+    "           tabulate metrics of scope signals (blocksim sweep --help)\n"
+    "  linearize A, B, C, D of the diagram around its initial state\n"
+    "  modes    roots, frequencies, damping, mode shapes, modal split of x(0)\n"
+    "  tf       transfer function coefficients from a source to a signal\n"
+    "  freqresp frequency response, or the steady response to the model's sines\n"
     "\n"
     "  -p name=value    override a model parameter (an expression of earlier ones);\n"
     "                   everything that depends on it follows\n"
@@ -41,6 +57,7 @@ static const char usage[] =
     "  --out DIR        output directory (default: out)\n"
     "  --json           print the summary as one JSON object\n"
     "  --stats          print the solver's counters\n"
+    "  --plot           also draw each CSV written as NAME.png and NAME.svg beside it\n"
     "\n"
     "exit status: 0 ok, 1 run failed, 2 bad model or arguments, 130 interrupted\n";
 
@@ -57,7 +74,7 @@ typedef struct {
     bs_override ov[BS_CLI_MAX_OVERRIDES];
     int n_ov;
     double stop_time;
-    int json, stats;
+    int json, stats, plot;
 } options;
 
 static int bad_usage(const char *fmt, const char *arg)
@@ -97,6 +114,8 @@ static int parse_args(int argc, char **argv, options *o)
             o->json = 1;
         } else if (strcmp(a, "--stats") == 0) {
             o->stats = 1;
+        } else if (strcmp(a, "--plot") == 0) {
+            o->plot = 1;
         } else if (a[0] == '-' && a[1]) {
             return bad_usage("unknown option '%s'", a);
         } else if (!o->model) {
@@ -318,6 +337,8 @@ static int cmd_run(const options *o)
                 print_stats(stdout, bs_results_stats(r));
         }
     }
+    if (r && o->plot && bs_plot_results(r) && rc == 0)
+        rc = BS_E_IO;                 /* the run was fine, a picture was not */
     bs_results_free(r);
     bs_model_free(m);
     switch (rc) {
@@ -374,6 +395,12 @@ typedef struct {
 } command;
 
 static const command commands[] = {
+    {"plot", bs_cmd_plot},
+    {"sweep", bs_cmd_sweep},
+    {"linearize", bs_cmd_linearize},
+    {"modes", bs_cmd_modes},
+    {"tf", bs_cmd_tf},
+    {"freqresp", bs_cmd_freqresp},
     {NULL, NULL}
 };
 

@@ -28,4 +28,12 @@ int bs_cli_usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)
 /* Load a model, printing its error or warnings; NULL on failure. */
 bs_model *bs_cli_load(const char *path, const bs_override *ov, int n_ov);
 
+/* The commands in their own files, for the table in blocksim.c. */
+int bs_cmd_plot(int argc, char **argv);    /* cmd_plot.c */
+int bs_cmd_sweep(int argc, char **argv);   /* cmd_sweep.c */
+int bs_cmd_linearize(int argc, char **argv); /* cmd_analysis.c */
+int bs_cmd_modes(int argc, char **argv);     /* cmd_modes.c */
+int bs_cmd_tf(int argc, char **argv);        /* cmd_analysis.c */
+int bs_cmd_freqresp(int argc, char **argv);  /* cmd_analysis.c */
+
 #endif

@@ -1,0 +1,24 @@
+# The benchmark: blocksim against a hand-written right-hand side on the same
+# CVODE set-up.  Not part of the test suite and not built by default:
+#   ninja -C BUILD run-bench          (build, generate the chains, run;
+#                                     'benchmark' is a name Meson reserves)
+#   ninja -C BUILD bench/bench && BUILD/bench/bench [--repeats R] [--only NAME]
+
+gen_chain = executable('gen_chain', 'gen_chain.c', build_by_default : false)
+
+chain_models = []
+foreach n : ['10', '100', '1000']
+  chain_models += custom_target('chain_' + n + '.yaml',
+    output : 'chain_' + n + '.yaml',
+    command : [gen_chain, n, '@OUTPUT@'],
+    build_by_default : false)
+endforeach
+
+bench_exe = executable('bench', 'bench.c',
+  dependencies : [blocksim_dep],
+  c_args : ['-DBENCH_SOURCE_DIR="@0@"'.format(meson.project_source_root()),
+            '-DBENCH_MODELS_DIR="@0@"'.format(meson.current_build_dir())],
+  link_depends : chain_models,
+  build_by_default : false)
+
+run_target('run-bench', command : [bench_exe], depends : chain_models)

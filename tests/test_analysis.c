@@ -1,0 +1,573 @@
+/*
+ * test_analysis.c -- linear analysis of diagrams (engine/linearize.c,
+ * engine/linalg.c) and the commands linearize, modes, tf and freqresp.
+ *
+ * The suspension is analysed twice: in models/suspension.yaml (Figures 3,
+ * 8 and 11 side by side) and in tests/models/analysis_road.yaml, the
+ * Figure 11 equations written independently as one gain matrix, so that
+ * neither file's arithmetic is checked against itself.  The reference
+ * values are copied below from ../shared/reference/suspension.json (the
+ * key is given with each), computed there with exact arithmetic and
+ * cross-checked to ten digits: everything here must match within 1e-8
+ * relative.
+ */
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+
+#include "blocksim.h"
+#include "test.h"
+#include "util.h"
+
+#define RTOL 1e-8
+
+/* ---- Reference values: ../shared/reference/suspension.json ------------------ */
+
+static const struct {
+    double re, im, wn, zeta, wd, x_over_theta;
+} ref_mode[2] = {
+    /* mode1.root_re, .root_im, .wn, .zeta, .wd, .x_over_theta_damped */
+    {-1.321112639, 4.967586354, 5.140258047, 0.2570129023, 4.967586354, -2.096291202},
+    /* mode2.* */
+    {-2.128887361, 6.168110393, 6.525162619, 0.326258131, 6.168110393, 0.5962912018},
+};
+
+/* den.s4 .. den.s0 */
+static const double ref_den[5] = {5000000.0, 34500000.0, 401250000.0, 1125000000.0,
+                                  5625000000.0};
+/* num.X/Y1.*, num.Theta/Y1.*, num.X/Y2.*, num.Theta/Y2.* (s3 .. s0) */
+static const double ref_num[4][4] = {
+    {7500000.0, 108750000.0, 675000000.0, 3375000000.0},
+    {-6000000.0, -82500000.0, -450000000.0, -2250000000.0},
+    {7500000.0, 97500000.0, 450000000.0, 2250000000.0},
+    {9000000.0, 112500000.0, 450000000.0, 2250000000.0},
+};
+
+/* partd.modeN.x_at_t0, .theta_at_t0, .x_envelope, .theta_envelope */
+static const double ref_partd[2][4] = {
+    {-0.01231231517, 0.005873380168, 0.01274028726, 0.006077536961},
+    {0.02631231517, 0.04412661983, 0.02783545113, 0.04668096904},
+};
+
+/* cNNNN.X_ss_amp_m, cNNNN.Theta_ss_amp_rad */
+static const struct {
+    const char *c;
+    double x, theta;
+} ref_steady[3] = {
+    {"3000", 0.0001185296332, 0.002196470325},
+    {"1000", 4.106565253e-05, 0.001302319589},
+    {"6000", 0.0003359892889, 0.003626085957},
+};
+
+/* The two copies of the suspension, and the prefix of their blocks. */
+static const struct {
+    const char *path, *free_part, *road_part;
+} models[2] = {
+    {"models/suspension.yaml", "fig3", "fig11"},
+    {"tests/models/analysis_road.yaml", "fig11", "fig11"},
+};
+
+/* ---- Helpers ----------------------------------------------------------------- */
+
+/* Load srcdir/path with "name=value" overrides (NULL-terminated, or NULL). */
+static bs_model *load(const char *path, const char *const *overrides)
+{
+    char full[1024], texts[16][128];
+    bs_override ov[16];
+    int n = 0;
+    snprintf(full, sizeof full, "%s/%s", bs_test_srcdir, path);
+    for (; overrides && overrides[n] && n < 16; n++) {
+        snprintf(texts[n], sizeof texts[n], "%s", overrides[n]);
+        char *eq = strchr(texts[n], '=');
+        *eq = 0;
+        ov[n].name = texts[n];
+        ov[n].value = eq + 1;
+    }
+    bs_error err;
+    bs_model *m = bs_model_load(full, ov, n, &err);
+    if (!m) {
+        char msg[2048];
+        bs_error_format(&err, msg, sizeof msg);
+        bs_test_fail(__FILE__, __LINE__, "loading %s: %s", path, msg);
+    }
+    return m;
+}
+
+/* The states of a suspension part: PREFIX_xdot, _x, _thetadot, _theta. */
+static void part_states(const char *prefix, char names[4][64], const char *list[4])
+{
+    static const char *const suffix[4] = {"xdot", "x", "thetadot", "theta"};
+    for (int i = 0; i < 4; i++) {
+        snprintf(names[i], 64, "%s_%s", prefix, suffix[i]);
+        list[i] = names[i];
+    }
+}
+
+/* Linearize and keep the part's states (prefix NULL: all). */
+static bs_linear *linear(bs_model *m, const char *const *in, int n_in, const char *const *out,
+                         int n_out, const char *prefix)
+{
+    bs_linear *l = NULL;
+    bs_error err;
+    char names[4][64];
+    const char *keep[4];
+    int rc = bs_model_linearize(m, in, n_in, out, n_out, NULL, &l, &err);
+    if (rc == 0 && prefix) {
+        part_states(prefix, names, keep);
+        rc = bs_linear_keep_states(l, keep, 4, &err);
+    }
+    if (rc) {
+        char msg[2048];
+        bs_error_format(&err, msg, sizeof msg);
+        bs_test_fail(__FILE__, __LINE__, "linearize: %s", msg);
+        bs_linear_free(l);
+        return NULL;
+    }
+    return l;
+}
+
+static int state(const bs_linear *l, const char *prefix, const char *suffix)
+{
+    char name[64];
+    snprintf(name, sizeof name, "%s_%s", prefix, suffix);
+    int i = bs_linear_state_index(l, name);
+    if (i < 0)
+        bs_test_fail(__FILE__, __LINE__, "no state %s", name);
+    return i;
+}
+
+/* ---- The diagram as A, B, C, D ---------------------------------------------- */
+
+void test_analysis_linearize(void)
+{
+    bs_model *m = load("tests/models/analysis_road.yaml", NULL);
+    const char *in[] = {"fig11_y1", "fig11_y2dot"}, *out[] = {"fig11_x", "split"};
+    bs_linear *l = m ? linear(m, in, 2, out, 2, NULL) : NULL;
+    if (!l) {
+        bs_model_free(m);
+        return;
+    }
+    CHECK(bs_linear_nonlinear_block(l) == NULL);
+    CHECK(bs_linear_state_count(l) == 4);
+    CHECK(bs_linear_input_count(l) == 2);
+    CHECK(bs_linear_output_count(l) == 3); /* fig11_x, split.out1, split.out2 */
+    CHECK_STR(bs_linear_output_name(l, 1), "split.out1");
+    CHECK_STR(bs_linear_input_name(l, 1), "fig11_y2dot");
+    int xdot = state(l, "fig11", "xdot"), x = state(l, "fig11", "x");
+    int tdot = state(l, "fig11", "thetadot"), th = state(l, "fig11", "theta");
+    const double *A = bs_linear_matrix(l, 'A'), *B = bs_linear_matrix(l, 'B');
+    const double *C = bs_linear_matrix(l, 'C'), *D = bs_linear_matrix(l, 'D');
+    /* unit central differences of an affine diagram: exact, not just close */
+    CHECK(A[xdot * 4 + x] == -30.0);            /* -(k1+k2)/m                 */
+    CHECK(A[xdot * 4 + xdot] == -3.0);          /* -(c1+c2)/m                 */
+    CHECK(A[tdot * 4 + th] == -39.0);           /* -(l1^2 k1 + l2^2 k2)/J     */
+    CHECK(A[x * 4 + xdot] == 1.0 && A[x * 4 + x] == 0.0);
+    CHECK(B[xdot * 2 + 0] == 15.0);             /* k1/m                       */
+    CHECK(B[tdot * 2 + 1] == 1.8);              /* c2 l2/J                    */
+    CHECK(C[0 * 4 + x] == 1.0 && D[0] == 0.0);
+    CHECK(C[1 * 4 + xdot] == -3.0 && D[1 * 2 + 0] == 15.0); /* split.out1 = x'' */
+    bs_linear_free(l);
+    bs_model_free(m);
+
+    /* the states of wide blocks are named [k]; the clock is frozen at t0 */
+    m = load("tests/models/analysis_blocks.yaml", NULL);
+    const char *in2[] = {"u"}, *out2[] = {"g"};
+    l = m ? linear(m, in2, 1, out2, 1, NULL) : NULL;
+    if (l) {
+        CHECK_STR(bs_linear_state_name(l, 0), "g[1]");
+        CHECK_STR(bs_linear_state_name(l, 1), "g[2]");
+        CHECK(bs_linear_state_index(l, "p") == 2);
+        CHECK(bs_linear_nonlinear_block(l) == NULL);
+    }
+    bs_linear_free(l);
+    bs_model_free(m);
+}
+
+void test_analysis_keep_states(void)
+{
+    bs_model *m = load("models/suspension.yaml", NULL);
+    if (!m)
+        return;
+    bs_linear *l = linear(m, NULL, 0, NULL, 0, NULL);
+    bs_error err;
+    CHECK(l && bs_linear_state_count(l) == 24);
+    const char *bad[] = {"fig3_x", "fig3_theta"};
+    CHECK(l && bs_linear_keep_states(l, bad, 2, &err) == BS_E_MODEL);
+    CHECK(strstr(err.message, "'fig3_x' depends on 'fig3_xdot'") != NULL);
+    const char *typo[] = {"fig3_thetdot"};
+    CHECK(l && bs_linear_keep_states(l, typo, 1, &err) == BS_E_MODEL);
+    CHECK(strstr(err.message, "did you mean 'fig3_thetadot'") != NULL);
+    bs_linear_free(l);
+
+    const char *out[] = {"fig11_x"};
+    l = linear(m, NULL, 0, out, 1, NULL);
+    char names[4][64];
+    const char *keep[4];
+    part_states("fig3", names, keep);
+    CHECK(l && bs_linear_keep_states(l, keep, 4, &err) == BS_E_MODEL);
+    CHECK(strstr(err.message, "output 'fig11_x' depends on 'fig11_x'") != NULL);
+    bs_linear_free(l);
+    bs_model_free(m);
+}
+
+/* ---- Modes (part b) and the modal split of x(0) (part d) --------------------- */
+
+void test_analysis_modes(void)
+{
+    for (int f = 0; f < 2; f++) {
+        bs_model *m = load(models[f].path, NULL);
+        bs_linear *l = m ? linear(m, NULL, 0, NULL, 0, models[f].free_part) : NULL;
+        bs_modes *md = NULL;
+        bs_error err;
+        if (!l || bs_linear_modes(l, &md, &err) != 0) {
+            bs_test_fail(__FILE__, __LINE__, "%s: no modes", models[f].path);
+            bs_linear_free(l);
+            bs_model_free(m);
+            continue;
+        }
+        CHECK(bs_modes_count(md) == 2);
+        int x = state(l, models[f].free_part, "x"), th = state(l, models[f].free_part, "theta");
+        for (int i = 0; i < 2 && bs_modes_count(md) == 2; i++) {
+            const bs_mode *mode = bs_modes_get(md, i);
+            double re, im;
+            CHECK(mode->pair && !mode->repeated);
+            CHECK_CLOSE(mode->re, ref_mode[i].re, RTOL, 0);
+            CHECK_CLOSE(mode->im, ref_mode[i].im, RTOL, 0);
+            CHECK_CLOSE(mode->wn, ref_mode[i].wn, RTOL, 0);
+            CHECK_CLOSE(mode->zeta, ref_mode[i].zeta, RTOL, 0);
+            CHECK_CLOSE(mode->wd, ref_mode[i].wd, RTOL, 0);
+            CHECK(bs_modes_shape(md, i, x, th, &re, &im) == 0);
+            CHECK_CLOSE(re, ref_mode[i].x_over_theta, RTOL, 0);
+            CHECK_CLOSE(im, 0.0, 0, 1e-12);   /* proportional damping: real */
+        }
+        bs_modes_free(md);
+        bs_linear_free(l);
+        bs_model_free(m);
+    }
+}
+
+void test_analysis_partd(void)
+{
+    static const char *const partd[] = {"x0=0.014", "theta0=0.05", NULL};
+    for (int f = 0; f < 2; f++) {
+        bs_model *m = load(models[f].path, partd);
+        bs_linear *l = m ? linear(m, NULL, 0, NULL, 0, models[f].free_part) : NULL;
+        bs_modes *md = NULL;
+        bs_error err;
+        if (!l || bs_linear_modes(l, &md, &err) != 0 || bs_modes_count(md) != 2) {
+            bs_test_fail(__FILE__, __LINE__, "%s: no modes", models[f].path);
+            bs_modes_free(md);
+            bs_linear_free(l);
+            bs_model_free(m);
+            continue;
+        }
+        int x = state(l, models[f].free_part, "x"), th = state(l, models[f].free_part, "theta");
+        double share[2 * 4], envelope[2 * 4];
+        CHECK(bs_modes_decompose(md, bs_linear_operating_point(l), share, envelope, &err) == 0);
+        for (int i = 0; i < 2; i++) {
+            CHECK_CLOSE(share[i * 4 + x], ref_partd[i][0], RTOL, 0);
+            CHECK_CLOSE(share[i * 4 + th], ref_partd[i][1], RTOL, 0);
+            CHECK_CLOSE(envelope[i * 4 + x], ref_partd[i][2], RTOL, 0);
+            CHECK_CLOSE(envelope[i * 4 + th], ref_partd[i][3], RTOL, 0);
+        }
+        for (int s = 0; s < 4; s++) /* the shares add up to x(0): velocities 0 */
+            CHECK_CLOSE(share[s] + share[4 + s], bs_linear_operating_point(l)[s], 1e-12,
+                        1e-15);
+        bs_modes_free(md);
+        bs_linear_free(l);
+        bs_model_free(m);
+    }
+}
+
+/* ---- Transfer functions (part e) ----------------------------------------------- */
+
+void test_analysis_tf(void)
+{
+    for (int f = 0; f < 2; f++) {
+        bs_model *m = load(models[f].path, NULL);
+        for (int wheel = 0; m && wheel < 2; wheel++) {
+            char y[64], ydot[64], out_x[64], out_theta[64];
+            snprintf(y, sizeof y, "%s_y%d", models[f].road_part, wheel + 1);
+            snprintf(ydot, sizeof ydot, "%s_y%ddot*s", models[f].road_part, wheel + 1);
+            snprintf(out_x, sizeof out_x, "%s_x", models[f].road_part);
+            snprintf(out_theta, sizeof out_theta, "%s_theta", models[f].road_part);
+            const char *in[] = {y, ydot}, *out[] = {out_x, out_theta};
+            bs_linear *l = linear(m, in, 2, out, 2, NULL);
+            for (int o = 0; l && o < 2; o++) {
+                double *num, *den;
+                int n_num, n_den;
+                bs_error err;
+                CHECK(bs_linear_tf(l, o, &num, &n_num, &den, &n_den, NULL, &err) == 0);
+                CHECK(n_num == 4 && n_den == 5);
+                const double *want = ref_num[2 * wheel + o];
+                for (int k = 0; n_den == 5 && k < 5; k++)
+                    CHECK_CLOSE(den[k] / den[0], ref_den[k] / ref_den[0], RTOL, 0);
+                for (int k = 0; n_num == 4 && k < 4; k++)
+                    CHECK_CLOSE(num[k] / den[0], want[k] / ref_den[0], RTOL, 0);
+                free(num);
+                free(den);
+            }
+            bs_linear_free(l);
+        }
+        bs_model_free(m);
+    }
+}
+
+/* tf gives back the transfer functions the blocks realise. */
+void test_analysis_tf_blocks(void)
+{
+    static const struct {
+        const char *input, *output;
+        int n_num;
+        double num[4];
+        int n_den;
+        double den[3];
+    } cases[] = {
+        {"u", "g", 2, {2, 3}, 3, {1, 0.5, 4}},            /* strictly proper     */
+        {"u2", "p", 2, {1, 1}, 2, {1, 2}},                /* proper, D = 1       */
+        {"st", "ss", 3, {0.5, 0.2, 3}, 3, {1, 0.4, 4}},   /* state space with D  */
+        {"u*s^2", "g", 4, {2, 3, 0, 0}, 3, {1, 0.5, 4}},  /* s^2 times G         */
+        {"u", "both", 2, {2, 3}, 3, {1, 0.5, 4}},         /* only u reaches it   */
+    };
+    bs_model *m = load("tests/models/analysis_blocks.yaml", NULL);
+    for (size_t c = 0; m && c < sizeof cases / sizeof cases[0]; c++) {
+        const char *in[] = {cases[c].input}, *out[] = {cases[c].output};
+        bs_linear *l = linear(m, in, 1, out, 1, NULL);
+        double *num = NULL, *den = NULL;
+        int n_num = 0, n_den = 0;
+        bs_error err;
+        CHECK(l && bs_linear_tf(l, 0, &num, &n_num, &den, &n_den, NULL, &err) == 0);
+        CHECK(n_num == cases[c].n_num && n_den == cases[c].n_den);
+        for (int k = 0; k < n_num && n_num == cases[c].n_num; k++)
+            CHECK_CLOSE(num[k], cases[c].num[k], 1e-14, 1e-14);
+        for (int k = 0; k < n_den && n_den == cases[c].n_den; k++)
+            CHECK_CLOSE(den[k], cases[c].den[k], 1e-14, 1e-14);
+        free(num);
+        free(den);
+        bs_linear_free(l);
+    }
+    bs_model_free(m);
+}
+
+/* ---- Frequency response and steady state (parts f, g) ------------------------- */
+
+/* G(j w) from complex solves agrees with num(j w) / den(j w). */
+void test_analysis_freqresp(void)
+{
+    bs_model *m = load("tests/models/analysis_road.yaml", NULL);
+    const char *in[] = {"fig11_y1", "fig11_y1dot*s"}, *out[] = {"fig11_theta"};
+    bs_linear *l = m ? linear(m, in, 2, out, 1, NULL) : NULL;
+    double *num = NULL, *den = NULL;
+    int n_num = 0, n_den = 0;
+    bs_error err;
+    if (!l || bs_linear_tf(l, 0, &num, &n_num, &den, &n_den, NULL, &err) != 0) {
+        bs_test_fail(__FILE__, __LINE__, "no transfer function");
+    } else {
+        static const double omegas[] = {0, 0.3, 5.0, 6.5, 17.45329252, 400};
+        for (size_t k = 0; k < sizeof omegas / sizeof omegas[0]; k++) {
+            double h[4], w = omegas[k];
+            CHECK(bs_linear_freqresp(l, w, h, &err) == 0);
+            double nr = 0, ni = 0, dr = 0, di = 0; /* Horner in j w */
+            for (int i = 0; i < n_num; i++) {
+                double r = nr * 0 - ni * w + num[i], im = nr * w + ni * 0;
+                nr = r, ni = im;
+            }
+            for (int i = 0; i < n_den; i++) {
+                double r = -di * w + den[i], im = dr * w;
+                dr = r, di = im;
+            }
+            double d2 = dr * dr + di * di, gr = (nr * dr + ni * di) / d2,
+                   gi = (ni * dr - nr * di) / d2, mag = hypot(gr, gi);
+            CHECK_CLOSE(h[0] + h[2], gr, 1e-10, 1e-12 * mag);
+            CHECK_CLOSE(h[1] + h[3], gi, 1e-10, 1e-12 * mag);
+        }
+    }
+    free(num);
+    free(den);
+    bs_linear_free(l);
+    bs_model_free(m);
+}
+
+/* The steady amplitudes of Figures 8 and 11 at c = 3000, 1000, 6000. */
+void test_analysis_steady(void)
+{
+    for (int f = 0; f < 2; f++)
+        for (int c = 0; c < 3; c++) {
+            char c1[32], c2[32];
+            snprintf(c1, sizeof c1, "c1=%s", ref_steady[c].c);
+            snprintf(c2, sizeof c2, "c2=%s", ref_steady[c].c);
+            const char *ov[] = {c1, c2, NULL};
+            const char *both[] = {"fig8_x", "fig11_x", "fig8_theta", "fig11_theta"};
+            const char *road[] = {"fig11_x", "fig11_theta"};
+            const char *const *out = f == 0 ? both : road;
+            int n_out = f == 0 ? 4 : 2;
+            bs_model *m = load(models[f].path, ov);
+            bs_phasor *src = NULL;
+            int n_src = 0;
+            bs_error err;
+            if (!m || bs_model_phasors(m, &src, &n_src, &err) != 0) {
+                bs_model_free(m);
+                continue;
+            }
+            CHECK(n_src == (f == 0 ? 6 : 4));
+            const char *names[8];
+            for (int i = 0; i < n_src && i < 8; i++)
+                names[i] = src[i].block;
+            bs_linear *l = linear(m, names, n_src, out, n_out, NULL);
+            double omega, amp[4], phase[4];
+            CHECK(l && bs_linear_reduce(l, &err) == 0);
+            CHECK(l && bs_linear_steady(l, src, &omega, amp, phase, &err) == 0);
+            CHECK_CLOSE(omega, 17.45329251994329, 1e-15, 0);
+            for (int o = 0; l && o < n_out; o++)
+                CHECK_CLOSE(amp[o], strstr(out[o], "theta") ? ref_steady[c].theta
+                                                             : ref_steady[c].x, RTOL, 0);
+            bs_linear_free(l);
+            free(src);
+            bs_model_free(m);
+        }
+}
+
+void test_analysis_nonlinear(void)
+{
+    bs_model *m = load("tests/models/analysis_nonlinear.yaml", NULL);
+    const char *in[] = {"w"}, *out[] = {"sq"};
+    bs_linear *l = m ? linear(m, in, 1, out, 1, NULL) : NULL;
+    if (l) {
+        CHECK_STR(bs_linear_nonlinear_block(l), "sq");
+        CHECK_CLOSE(bs_linear_matrix(l, 'A')[0], -4.0, 1e-8, 0);   /* -2 x at x = 2 */
+        CHECK_CLOSE(bs_linear_matrix(l, 'B')[0], 1.0, 1e-8, 0);
+        CHECK_CLOSE(bs_linear_matrix(l, 'C')[0], 4.0, 1e-8, 0);
+        CHECK_CLOSE(bs_linear_matrix(l, 'D')[0], 0.0, 0, 1e-12);
+        bs_phasor drive = {"w", 2, 1, 0};
+        double omega, amp, phase;
+        bs_error err;
+        CHECK(bs_linear_steady(l, &drive, &omega, &amp, &phase, &err) == BS_E_MODEL);
+        CHECK(strstr(err.message, "nonlinear") != NULL);
+    }
+    bs_linear_free(l);
+    bs_model_free(m);
+}
+
+/* ---- The commands ------------------------------------------------------------------ */
+
+static const char *output_of(const char *tag, const char *ext)
+{
+    static char buf[65536];
+    char path[1024];
+    snprintf(path, sizeof path, "%s/%s.%s", bs_test_tmpdir, tag, ext);
+    buf[0] = 0;
+    FILE *f = fopen(path, "r");
+    if (f) {
+        size_t n = fread(buf, 1, sizeof buf - 1, f);
+        buf[n] = 0;
+        fclose(f);
+    }
+    return buf;
+}
+
+#define SUSP "models/suspension.yaml"
+#define FIG3 "--states fig3_xdot,fig3_x,fig3_thetadot,fig3_theta"
+#define ROAD "tests/models/analysis_road.yaml"
+
+void test_analysis_cli_exit_codes(void)
+{
+    static const struct {
+        const char *args;
+        int status;
+        const char *message;   /* on stderr, or NULL */
+    } cases[] = {
+        {"modes " SUSP " " FIG3, 0, NULL},
+        {"linearize " ROAD " --input fig11_y1 --output fig11_x --json", 0, NULL},
+        {"tf " ROAD " --input fig11_y1,fig11_y1dot*s --output fig11_x", 0, NULL},
+        {"freqresp " ROAD " --input fig11_y1 --output fig11_x --points 5", 0, NULL},
+        {"freqresp " ROAD " --steady --output fig11_x", 0, NULL},
+        {"modes --help", 0, NULL},
+        {"tf " ROAD " --input fig11_y3 --output fig11_x", 2,
+         "no block 'fig11_y3' (did you mean 'fig11_y1'?)"},
+        {"tf " ROAD " --input split --output fig11_x", 2, "is not a source"},
+        {"tf " ROAD " --input fig11_y1 --output fig11_q", 2, "no block 'fig11_q'"},
+        {"tf " ROAD " --input fig11_y1 --output split.3", 2, "has no output port '3'"},
+        {"tf " ROAD " --input fig11_y1 --output motion", 2, "has no output signal"},
+        {"tf " ROAD " --input fig11_y1*z --output fig11_x", 2, "expected NAME, NAME*s"},
+        {"tf " ROAD " --output fig11_x", 2, "needs --input"},
+        {"modes " SUSP " --states fig3_x,fig3_theta", 2, "not a system of their own"},
+        {"modes " SUSP " " FIG3 " -p c3=1", 2, "no parameter 'c3'"},
+        {"modes " SUSP " " FIG3 " --normalize fig3_q", 2, "--normalize fig3_q"},
+        {"modes " SUSP " " FIG3 " --ic-overrides x0=fig3_x,m=fig3_theta --mode 1", 2,
+         "parameter 'm' does not set the initial value of fig3_theta"},
+        {"modes " SUSP " " FIG3 " --mode 3 --ic-overrides x0=fig3_x", 2, "has 2 modes"},
+        {"modes " SUSP " --input fig3_x", 2, "does not apply"},
+        {"modes " SUSP " --frobnicate", 2, "unknown option"},
+        {"freqresp tests/models/analysis_two_sines.yaml --steady --output x", 2,
+         "different frequencies"},
+        {"freqresp tests/models/analysis_nonlinear.yaml --steady --output x", 2, "nonlinear"},
+        {"tf tests/models/analysis_nonlinear.yaml --input w --output x", 0,
+         "warning: block 'sq' is nonlinear"},
+        {"freqresp " ROAD " --input fig11_y1 --output fig11_x --at 1 --points 3", 2, "--at"},
+        {"modes tests/models/no_such_file.yaml", 2, NULL},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char tag[32];
+        snprintf(tag, sizeof tag, "analysis_exit_%zu", i);
+        int status = bs_test_cli(cases[i].args, tag);
+        if (status != cases[i].status)
+            bs_test_fail(__FILE__, __LINE__, "blocksim %s: exit %d, want %d; stderr: %s",
+                         cases[i].args, status, cases[i].status, output_of(tag, "err"));
+        if (cases[i].message && !strstr(output_of(tag, "err"), cases[i].message))
+            bs_test_fail(__FILE__, __LINE__, "blocksim %s: stderr lacks \"%s\": %s",
+                         cases[i].args, cases[i].message, output_of(tag, "err"));
+    }
+}
+
+void test_analysis_cli_output(void)
+{
+    /* --ic-overrides with --mode: stdout is exactly the arguments */
+    CHECK(bs_test_cli("modes " SUSP " " FIG3 " --normalize fig3_theta --ic-overrides "
+              "x0=fig3_x,theta0=fig3_theta --mode 1", "analysis_ic") == 0);
+    CHECK_STR(output_of("analysis_ic", "out"), "-p x0=-2.096291202 -p theta0=1\n");
+    CHECK_STR(output_of("analysis_ic", "err"), "");
+    CHECK(bs_test_cli("modes " SUSP " " FIG3 " --normalize fig3_theta --ic-overrides "
+              "x0=fig3_x,theta0=fig3_theta --mode 2", "analysis_ic2") == 0);
+    CHECK_STR(output_of("analysis_ic2", "out"), "-p x0=0.5962912018 -p theta0=1\n");
+
+    /* part d: the table names the dominant mode; JSON agrees */
+    CHECK(bs_test_cli("modes " SUSP " " FIG3 " --decompose -p x0=0.014 -p theta0=0.05 "
+              "--shape-states fig3_x,fig3_theta", "analysis_partd") == 0);
+    CHECK(strstr(output_of("analysis_partd", "out"), "mode 2 dominates") != NULL);
+    CHECK(strstr(output_of("analysis_partd", "out"), "-0.01231231517") != NULL);
+    CHECK(bs_test_cli("modes " SUSP " " FIG3 " --decompose -p x0=0.014 -p theta0=0.05 --json",
+              "analysis_partd_json") == 0);
+    const char *json = output_of("analysis_partd_json", "out");
+    CHECK(json[0] == '{' && strstr(json, "\"dominant_mode\": 2}") != NULL);
+    CHECK(strstr(json, "\"zeta\": 0.2570129023") != NULL);
+
+    /* tf --scale m*J prints the reference's (Cramer's rule) coefficients */
+    CHECK(bs_test_cli("tf " SUSP " --input fig11_y1 --input fig11_y1dot*s --output fig11_x "
+              "--scale m*J --json", "analysis_tf") == 0);
+    json = output_of("analysis_tf", "out");
+    CHECK(strstr(json, "\"num_scaled\": [7500000, 108750000, 675000000, 3375000000]") != NULL);
+    CHECK(strstr(json, "\"den_scaled\": [5000000, 34500000, 401250000, 1125000000, "
+                       "5625000000]") != NULL);
+
+    /* freqresp --csv: a header and one row per point */
+    char args[2048];
+    snprintf(args, sizeof args, "freqresp " ROAD " --input fig11_y1 --output fig11_x "
+             "--from 1 --to 100 --points 7 --csv '%s/analysis_fr.csv'", bs_test_tmpdir);
+    CHECK(bs_test_cli(args, "analysis_fr") == 0);
+    char path[1024];
+    snprintf(path, sizeof path, "%s/analysis_fr.csv", bs_test_tmpdir);
+    bs_csv *csv = bs_csv_read(path);
+    if (csv) {
+        CHECK(bs_csv_rows(csv) == 7);
+        CHECK(bs_csv_col(csv, "fig11_x_phase_deg") == 4);
+        CHECK_CLOSE(bs_csv_get(csv, 6, 0), 100.0, 1e-12, 0);
+        bs_csv_free(csv);
+    }
+
+    /* --steady on the suspension, c = 3000 */
+    CHECK(bs_test_cli("freqresp " SUSP " --steady --output fig8_x,fig11_theta --json",
+              "analysis_steady") == 0);
+    json = output_of("analysis_steady", "out");
+    CHECK(strstr(json, "\"fig8_x\": {\"amplitude\": 0.0001185296332") != NULL);
+    CHECK(strstr(json, "\"fig11_theta\": {\"amplitude\": 0.002196470325") != NULL);
+}

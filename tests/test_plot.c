@@ -1,0 +1,257 @@
+/*
+ * test_plot.c -- the pictures: bs_plot_csv on scope, psd and sweep CSVs,
+ * `blocksim run --plot` (also of a failed run) and `blocksim plot`.
+ *
+ * A PNG is well formed here when it has the PNG signature, an IHDR chunk
+ * first with the requested width and height, and ends with IEND; an SVG
+ * when its tags nest (a small checker: every <tag> closed in order, the
+ * root <svg>) and its <title> is the plot's title.
+ */
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include "test.h"
+#include "util.h"
+#include "plot.h"
+
+/* ---- Checking the files ----------------------------------------------------- */
+
+static unsigned char *read_all(const char *path, size_t *size)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    unsigned char *buf = NULL;
+    size_t cap = 0;
+    *size = 0;
+    for (;;) {
+        if (*size + 65536 + 1 > cap) {
+            cap = 2 * cap + 65536 + 1;
+            buf = realloc(buf, cap);
+        }
+        size_t n = fread(buf + *size, 1, 65536, f);
+        *size += n;
+        if (n == 0)
+            break;
+    }
+    fclose(f);
+    buf[*size] = 0;
+    return buf;
+}
+
+static uint32_t big_endian(const unsigned char *p)
+{
+    return (uint32_t)p[0] << 24 | (uint32_t)p[1] << 16 | (uint32_t)p[2] << 8 | p[3];
+}
+
+/* 1 if path is a PNG of width x height (a failure names what is wrong). */
+static int png_ok(const char *path, uint32_t width, uint32_t height, int line)
+{
+    static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    static const unsigned char iend[8] = {0, 0, 0, 0, 'I', 'E', 'N', 'D'};
+    size_t n = 0;
+    unsigned char *png = read_all(path, &n);
+    const char *wrong = !png ? "cannot be read"
+                        : n < 8 + 25 + 12 || memcmp(png, signature, 8) ? "has no PNG signature"
+                        : memcmp(png + 12, "IHDR", 4) ? "does not start with IHDR"
+                        : big_endian(png + 16) != width || big_endian(png + 20) != height
+                              ? "has the wrong size"
+                        : memcmp(png + n - 12, iend, 8) ? "does not end with IEND" : NULL;
+    if (wrong)
+        bs_test_fail(__FILE__, line, "%s %s (%ux%u wanted, %ux%u found)", path, wrong, width,
+                     height, png && n > 24 ? big_endian(png + 16) : 0,
+                     png && n > 24 ? big_endian(png + 20) : 0);
+    free(png);
+    return !wrong;
+}
+
+/* Do the tags of an XML document nest, with root `root`?  Comments,
+   <?...?> and <!...> are skipped, <x/> closes itself. */
+static const char *xml_nesting(const char *text, const char *root)
+{
+    const char *stack[64];
+    size_t len[64];
+    int depth = 0, roots = 0;
+    for (const char *p = strchr(text, '<'); p; p = strchr(p + 1, '<')) {
+        if (p[1] == '?' || p[1] == '!')
+            continue;
+        const char *end = strchr(p, '>');
+        if (!end)
+            return "a tag is not closed by '>'";
+        int closing = p[1] == '/';
+        const char *name = p + 1 + closing;
+        size_t n = strcspn(name, " \t\r\n/>");
+        if (closing) {
+            if (depth == 0 || len[depth - 1] != n || strncmp(stack[depth - 1], name, n))
+                return "a closing tag does not match its opening tag";
+            depth--;
+        } else if (end[-1] != '/') {
+            if (depth == 0 && (roots++ || strncmp(name, root, n) || strlen(root) != n))
+                return "the document's root is not the expected one";
+            if (depth == 64)
+                return "tags nest too deep";
+            stack[depth] = name;
+            len[depth++] = n;
+        }
+        p = end;
+    }
+    return depth ? "a tag is never closed" : roots ? NULL : "no root element";
+}
+
+static int svg_ok(const char *path, const char *title, int line)
+{
+    size_t n = 0;
+    char *svg = (char *)read_all(path, &n);
+    char want[512];
+    snprintf(want, sizeof want, "<title>%s</title>", title);
+    const char *open = svg ? strstr(svg, "<svg") : NULL;
+    const char *close = svg ? strstr(svg, "</svg>") : NULL;
+    const char *wrong = !svg ? "cannot be read" : !open ? "has no <svg ...>"
+                        : !close ? "has no </svg>" : xml_nesting(svg, "svg");
+    if (!wrong && !strstr(open, want))
+        wrong = "does not hold the title";
+    if (wrong)
+        bs_test_fail(__FILE__, line, "%s %s (title wanted: %s)", path, wrong, want);
+    free(svg);
+    return !wrong;
+}
+
+#define CHECK_PNG(path, w, h) png_ok(path, w, h, __LINE__)
+#define CHECK_SVG(path, title) svg_ok(path, title, __LINE__)
+
+static char *tmp_text(const char *name)
+{
+    char path[1024];
+    size_t n;
+    snprintf(path, sizeof path, "%s/%s", bs_test_tmpdir, name);
+    return (char *)read_all(path, &n);
+}
+
+/* ---- The tests --------------------------------------------------------------- */
+
+/* A scope with two signals, at a requested size. */
+void test_plot_scope(void)
+{
+    CHECK(bs_test_run("tests/models/sinks_scope.yaml", NULL, "plot_scope", NULL) == 0);
+    char csv[1024], base[1024], png[1100], svg[1100], err[512];
+    snprintf(csv, sizeof csv, "%s", bs_test_out("plot_scope", "sc.csv"));
+    snprintf(base, sizeof base, "%s", bs_test_out("plot_scope", "sc"));
+    snprintf(png, sizeof png, "%s.png", base);
+    snprintf(svg, sizeof svg, "%s.svg", base);
+    bs_plot_options o = bs_plot_defaults();
+    o.width = 800;
+    o.height = 500;
+    CHECK(bs_plot_csv(csv, base, &o, err, sizeof err) == 0);
+    CHECK_PNG(png, 800, 500);
+    CHECK_SVG(svg, "scope 'sc'");
+    /* the default size, a given title (PLplot's '#' escapes and XML's &) */
+    o = bs_plot_defaults();
+    o.title = "#1 & <two>";
+    CHECK(bs_plot_csv(csv, base, &o, err, sizeof err) == 0);
+    CHECK_PNG(png, 960, 600);
+    CHECK_SVG(svg, "#1 &amp; &lt;two&gt;");
+}
+
+/* A PSD, on its log density axis. */
+void test_plot_psd(void)
+{
+    CHECK(bs_test_run("tests/models/sinks_welch.yaml", NULL, "plot_psd", NULL) == 0);
+    char csv[1024], base[1024], png[1100], svg[1100], err[512];
+    snprintf(csv, sizeof csv, "%s", bs_test_out("plot_psd", "hann.csv"));
+    snprintf(base, sizeof base, "%s/plot_psd_hann", bs_test_tmpdir);
+    snprintf(png, sizeof png, "%s.png", base);
+    snprintf(svg, sizeof svg, "%s.svg", base);
+    bs_plot_options o = bs_plot_defaults();
+    o.name = "hann";
+    CHECK(bs_plot_csv(csv, base, &o, err, sizeof err) == 0);
+    CHECK_PNG(png, 960, 600);
+    CHECK_SVG(svg, "psd 'hann'");
+}
+
+/* Errors are messages, not exits: a missing file, a bad size, a
+   directory that cannot be written. */
+void test_plot_errors(void)
+{
+    char err[512];
+    bs_plot_options o = bs_plot_defaults();
+    CHECK(bs_plot_csv("/nonexistent/x.csv", "/tmp/x", &o, err, sizeof err) == -1);
+    CHECK(strstr(err, "cannot open /nonexistent/x.csv") != NULL);
+    CHECK(bs_test_run("tests/models/sinks_scope.yaml", NULL, "plot_errors", NULL) == 0);
+    char csv[1024];
+    snprintf(csv, sizeof csv, "%s", bs_test_out("plot_errors", "sc.csv"));
+    CHECK(bs_plot_csv(csv, "/nonexistent/dir/sc", &o, err, sizeof err) == -1);
+    CHECK(strstr(err, "cannot write /nonexistent/dir/sc.png") != NULL);
+    o.width = 10;
+    CHECK(bs_plot_csv(csv, "/tmp/x", &o, err, sizeof err) == -1);
+    CHECK(strstr(err, "picture size 10x600") != NULL);
+}
+
+/* run --plot: a PNG and an SVG beside every CSV, and stdout stays the
+   summary (PLplot prints nothing). */
+void test_plot_run_option(void)
+{
+    char args[2048], path[1024];
+    snprintf(args, sizeof args, "run models/example.yaml --json --plot --out '%s/plot_run'",
+             bs_test_tmpdir);
+    CHECK(bs_test_cli(args, "plot_run") == 0);
+    const char *names[] = {"scope", "spectrum"};
+    const char *titles[] = {"scope 'scope'", "psd 'spectrum'"};
+    for (int i = 0; i < 2; i++) {
+        snprintf(path, sizeof path, "%s/plot_run/%s.png", bs_test_tmpdir, names[i]);
+        CHECK_PNG(path, 960, 600);
+        snprintf(path, sizeof path, "%s/plot_run/%s.svg", bs_test_tmpdir, names[i]);
+        CHECK_SVG(path, titles[i]);
+    }
+    char *out = tmp_text("plot_run.out"), *err = tmp_text("plot_run.err");
+    CHECK(out && out[0] == '{' && strchr(out, '\n') == out + strlen(out) - 1);
+    CHECK(err && err[0] == 0);
+    free(out);
+    free(err);
+}
+
+/* A failed run plots what it has, under the .partial names. */
+void test_plot_partial(void)
+{
+    char args[2048], path[1024];
+    snprintf(args, sizeof args, "run tests/models/plot_blowup.yaml --plot --out '%s/plot_partial'",
+             bs_test_tmpdir);
+    CHECK(bs_test_cli(args, "plot_partial") == 1);
+    snprintf(path, sizeof path, "%s/plot_partial/growth.partial.png", bs_test_tmpdir);
+    CHECK_PNG(path, 960, 600);
+    snprintf(path, sizeof path, "%s/plot_partial/growth.partial.svg", bs_test_tmpdir);
+    CHECK_SVG(path, "scope 'growth' (partial run)");
+}
+
+/* blocksim plot: re-plot CSVs into a directory, with a title and size;
+   a sweep table draws its metrics. */
+void test_plot_command(void)
+{
+    char args[4096], path[2048], dir[1024];
+    snprintf(dir, sizeof dir, "%s/plot_cmd", bs_test_tmpdir);
+    CHECK(bs_test_run("tests/models/sinks_scope.yaml", NULL, "plot_cmd_run", NULL) == 0);
+    snprintf(args, sizeof args, "plot '%s' --out '%s' --title 'Two signals' --size 640x400",
+             bs_test_out("plot_cmd_run", "sc.csv"), dir);
+    CHECK(bs_test_cli(args, "plot_cmd") == 0);
+    snprintf(path, sizeof path, "%s/sc.png", dir);
+    CHECK_PNG(path, 640, 400);
+    snprintf(path, sizeof path, "%s/sc.svg", dir);
+    CHECK_SVG(path, "Two signals");
+
+    snprintf(args, sizeof args, "sweep tests/models/sweep_oscillator.yaml --param c=0.5,1,2 "
+             "--param A=1,2 --metric amplitude:position --metric max:both.v --stop-time 30 "
+             "--csv '%s/plot_sweep.csv'", bs_test_tmpdir);
+    CHECK(bs_test_cli(args, "plot_sweep_run") == 0);
+    snprintf(args, sizeof args, "plot '%s/plot_sweep.csv'", bs_test_tmpdir);
+    CHECK(bs_test_cli(args, "plot_sweep") == 0);
+    snprintf(path, sizeof path, "%s/plot_sweep.png", bs_test_tmpdir);
+    CHECK_PNG(path, 960, 600);
+    snprintf(path, sizeof path, "%s/plot_sweep.svg", bs_test_tmpdir);
+    CHECK_SVG(path, "sweep 'plot_sweep' over c");
+
+    CHECK(bs_test_cli("plot", "plot_none") == 2);
+    CHECK(bs_test_cli("plot x.csv --size 5x5", "plot_size") == 2);
+    CHECK(bs_test_cli("plot /nonexistent.csv", "plot_missing") == 1);
+}

@@ -1,0 +1,359 @@
+/*
+ * test_sweep.c -- `blocksim sweep`, run as a program: values, ties and
+ * the Cartesian product; metrics against the closed form of a driven
+ * oscillator; --jobs and --shard/--merge giving the same table; bad
+ * arguments refused (status 2) before anything runs.
+ *
+ * The model (tests/models/sweep_oscillator.yaml) is m x'' + c x' + k x =
+ * A sin(w t): its steady amplitude is A / sqrt((k - m w^2)^2 + (c w)^2),
+ * which the scope's sampled amplitude meets within 1e-4 relative (the
+ * model's comment gives the error budget).
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include "test.h"
+#include "util.h"
+
+#define MODEL "tests/models/sweep_oscillator.yaml"
+
+/* tmpdir/name (static buffer; one at a time) */
+static const char *tmp_path(const char *name)
+{
+    static char buf[2][2048];
+    static int which;
+    which ^= 1;
+    snprintf(buf[which], sizeof buf[which], "%s/%s", bs_test_tmpdir, name);
+    return buf[which];
+}
+
+/* The whole of a file (malloc'd, NUL-terminated), or NULL. */
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    char *buf = NULL;
+    size_t n = 0, cap = 0;
+    int ch;
+    while ((ch = fgetc(f)) != EOF) {
+        if (n + 1 >= cap) {
+            cap = cap ? 2 * cap : 4096;
+            buf = realloc(buf, cap);
+        }
+        buf[n++] = (char)ch;
+    }
+    fclose(f);
+    if (!buf)
+        buf = calloc(1, 1);
+    else
+        buf[n] = 0;
+    return buf;
+}
+
+static int contains(const char *path, const char *needle)
+{
+    char *text = slurp(path);
+    int found = text && strstr(text, needle);
+    if (!found)
+        fprintf(stderr, "    %s does not contain \"%s\"%s%s\n", path, needle,
+                text ? ":\n" : "", text ? text : "");
+    free(text);
+    return found;
+}
+
+static int same_file(const char *a, const char *b)
+{
+    char *x = slurp(a), *y = slurp(b);
+    int same = x && y && strcmp(x, y) == 0;
+    if (!same)
+        fprintf(stderr, "    %s and %s differ\n", a, b);
+    free(x);
+    free(y);
+    return same;
+}
+
+static double steady_amplitude(double m, double c, double k, double A, double w)
+{
+    return A / hypot(k - m * w * w, c * w);
+}
+
+/* c over a list: the table's columns, and amplitudes from the closed form. */
+void test_sweep_closed_form(void)
+{
+    char args[2048];
+    snprintf(args, sizeof args, "sweep " MODEL " --param c=0.5,1,2 --metric amplitude:position "
+             "--metric peak:position --metric final:both.v --csv '%s'", tmp_path("closed.csv"));
+    CHECK(bs_test_cli(args, "closed") == 0);
+    bs_csv *t = bs_csv_read(tmp_path("closed.csv"));
+    if (!t)
+        return;
+    CHECK(bs_csv_cols(t) == 7);
+    CHECK_STR(bs_csv_name(t, 0), "index");
+    CHECK_STR(bs_csv_name(t, 1), "variants");
+    CHECK_STR(bs_csv_name(t, 2), "c");
+    CHECK_STR(bs_csv_name(t, 3), "amplitude:position");
+    CHECK_STR(bs_csv_name(t, 4), "peak:position");
+    CHECK_STR(bs_csv_name(t, 5), "final:both.v");
+    CHECK_STR(bs_csv_name(t, 6), "status");
+    CHECK(bs_csv_rows(t) == 3);
+    const double c[] = {0.5, 1, 2};
+    for (int i = 0; i < 3 && i < bs_csv_rows(t); i++) {
+        CHECK(bs_csv_get(t, i, 0) == i);
+        CHECK(bs_csv_get(t, i, 1) == 3);
+        CHECK(bs_csv_get(t, i, 2) == c[i]);
+        CHECK_CLOSE(bs_csv_get(t, i, 3), steady_amplitude(1, c[i], 4, 1, 3), 1e-4, 0);
+    }
+    bs_csv_free(t);
+    /* peak is max(|min|, |max|) and final the last value, as the run reports them */
+    bs_results *r = NULL;
+    const char *const ov[] = {"c=1", NULL};
+    CHECK(bs_test_run(MODEL, ov, "sweep_c1", &r) == 0);
+    double lo = NAN, hi = NAN, v = NAN;
+    CHECK(bs_results_get(r, "position", "x", "min", &lo) == 0);
+    CHECK(bs_results_get(r, "position", "x", "max", &hi) == 0);
+    CHECK(bs_results_get(r, "both", "v", "final", &v) == 0);
+    bs_results_free(r);
+    t = bs_csv_read(tmp_path("closed.csv"));
+    CHECK(bs_csv_get(t, 1, 4) == fmax(fabs(lo), fabs(hi)));
+    CHECK(bs_csv_get(t, 1, 5) == v);
+    bs_csv_free(t);
+    CHECK(contains(tmp_path("closed.out"), "complete"));
+}
+
+/* Ranges end exactly on their stop; linspace has its count. */
+void test_sweep_ranges(void)
+{
+    char args[2048];
+    snprintf(args, sizeof args, "sweep " MODEL " --param c=0.1:0.1:0.3 --param 'A=linspace(1,2,5)' "
+             "--metric final:position --stop-time 0.5 --csv '%s'", tmp_path("ranges.csv"));
+    CHECK(bs_test_cli(args, "ranges") == 0);
+    bs_csv *t = bs_csv_read(tmp_path("ranges.csv"));
+    if (!t)
+        return;
+    CHECK(bs_csv_rows(t) == 15);
+    /* the first --param varies slowest */
+    CHECK(bs_csv_get(t, 0, 2) == 0.1 && bs_csv_get(t, 0, 3) == 1.0);
+    CHECK(bs_csv_get(t, 1, 2) == 0.1 && bs_csv_get(t, 1, 3) == 1.25);
+    CHECK(bs_csv_get(t, 4, 3) == 2.0);
+    CHECK(bs_csv_get(t, 5, 2) == 0.2);
+    CHECK(bs_csv_get(t, 14, 2) == 0.3 && bs_csv_get(t, 14, 3) == 2.0);
+    bs_csv_free(t);
+    /* a descending range, and one value */
+    snprintf(args, sizeof args, "sweep " MODEL " --param c=2:-0.5:1 --param A=3:1:3 "
+             "--metric final:position --stop-time 0.5 --csv '%s'", tmp_path("down.csv"));
+    CHECK(bs_test_cli(args, "down") == 0);
+    t = bs_csv_read(tmp_path("down.csv"));
+    CHECK(bs_csv_rows(t) == 3);
+    CHECK(bs_csv_get(t, 2, 2) == 1.0);
+    bs_csv_free(t);
+}
+
+/* Two swept parameters and a tie: k = 2 + 2 A in every variant. */
+void test_sweep_product_and_tie(void)
+{
+    char args[2048];
+    snprintf(args, sizeof args, "sweep " MODEL " --param c=1,2 --tie k=2+2*A --param A=1,2,3 "
+             "--metric amplitude:position --json --csv '%s'", tmp_path("tie.csv"));
+    CHECK(bs_test_cli(args, "tie") == 0);
+    bs_csv *t = bs_csv_read(tmp_path("tie.csv"));
+    if (!t)
+        return;
+    CHECK_STR(bs_csv_name(t, 2), "c");
+    CHECK_STR(bs_csv_name(t, 3), "A");
+    CHECK_STR(bs_csv_name(t, 4), "k");
+    CHECK(bs_csv_rows(t) == 6);
+    for (int i = 0; i < bs_csv_rows(t); i++) {
+        double c = bs_csv_get(t, i, 2), A = bs_csv_get(t, i, 3), k = bs_csv_get(t, i, 4);
+        CHECK(c == (i < 3 ? 1 : 2));
+        CHECK(A == 1 + i % 3);
+        CHECK(k == 2 + 2 * A);
+        CHECK_CLOSE(bs_csv_get(t, i, 5), steady_amplitude(1, c, k, A, 3), 1e-4, 0);
+    }
+    bs_csv_free(t);
+    const char *out = tmp_path("tie.out");
+    CHECK(contains(out, "{\"model\": \"" MODEL "\", \"variants\": 6, "
+                        "\"parameters\": [\"c\", \"A\", \"k\"], "
+                        "\"metrics\": [\"amplitude:position\"], \"rows\": [{\"index\": 0, "
+                        "\"parameters\": {\"c\": 1, \"A\": 1, \"k\": 4}, "
+                        "\"metrics\": {\"amplitude:position\": 0.17"));
+    CHECK(contains(out, "\"status\": \"complete\", \"message\": null}"));
+}
+
+/* The numbers do not depend on how many variants run at once. */
+void test_sweep_jobs(void)
+{
+    char args[2048];
+    for (int jobs = 1; jobs <= 2; jobs++) {
+        char name[64];
+        snprintf(name, sizeof name, "jobs%d.csv", jobs);
+        snprintf(args, sizeof args, "sweep " MODEL " --param c=0.5:0.5:2 "
+                 "--metric amplitude:position --metric rms:both.v --jobs %d --csv '%s'", jobs,
+                 tmp_path(name));
+        CHECK(bs_test_cli(args, name) == 0);
+    }
+    CHECK(same_file(tmp_path("jobs1.csv"), tmp_path("jobs2.csv")));
+}
+
+/* Three shards merged are the unsharded table, byte for byte; a merge
+   with a shard missing or given twice is refused. */
+void test_sweep_shard_merge(void)
+{
+    const char *sweep = "sweep " MODEL " --param c=0.5,1,2,4 --param A=1,2 "
+                        "--metric amplitude:position --stop-time 40";
+    char args[8192];
+    snprintf(args, sizeof args, "%s --csv '%s'", sweep, tmp_path("whole.csv"));
+    CHECK(bs_test_cli(args, "whole") == 0);
+    for (int k = 1; k <= 3; k++) {
+        char name[64];
+        snprintf(name, sizeof name, "shard%d.csv", k);
+        snprintf(args, sizeof args, "%s --shard %d/3 --csv '%s'", sweep, k, tmp_path(name));
+        CHECK(bs_test_cli(args, name) == 0);
+    }
+    bs_csv *t = bs_csv_read(tmp_path("shard2.csv"));
+    CHECK(bs_csv_rows(t) == 3);          /* variants 1, 4, 7 of 8 */
+    CHECK(bs_csv_get(t, 0, 0) == 1 && bs_csv_get(t, 1, 0) == 4 && bs_csv_get(t, 2, 0) == 7);
+    CHECK(bs_csv_get(t, 2, 1) == 8);
+    bs_csv_free(t);
+    char s1[1024], s2[1024], s3[1024];
+    snprintf(s1, sizeof s1, "%s", tmp_path("shard1.csv"));
+    snprintf(s2, sizeof s2, "%s", tmp_path("shard2.csv"));
+    snprintf(s3, sizeof s3, "%s", tmp_path("shard3.csv"));
+    snprintf(args, sizeof args, "sweep --merge '%s' '%s' '%s' --csv '%s'", s3, s1, s2,
+             tmp_path("merged.csv"));
+    CHECK(bs_test_cli(args, "merge") == 0);
+    CHECK(same_file(tmp_path("whole.csv"), tmp_path("merged.csv")));
+    CHECK(same_file(tmp_path("whole.out"), tmp_path("merge.out")));
+
+    snprintf(args, sizeof args, "sweep --merge '%s' '%s'", s1, s3);
+    CHECK(bs_test_cli(args, "merge_missing") == 2);
+    CHECK(contains(tmp_path("merge_missing.err"), "variant 1 of 8 is missing"));
+    snprintf(args, sizeof args, "sweep --merge '%s' '%s' '%s' '%s'", s1, s2, s3, s2);
+    CHECK(bs_test_cli(args, "merge_twice") == 2);
+    CHECK(contains(tmp_path("merge_twice.err"), "variant 1 appears twice"));
+    snprintf(args, sizeof args, "sweep --merge '%s/" MODEL "'", bs_test_srcdir);
+    CHECK(bs_test_cli(args, "merge_bad") == 2);
+    CHECK(contains(tmp_path("merge_bad.err"), "not a sweep table"));
+}
+
+/* A variant that cannot load or run fails its row, not the sweep. */
+void test_sweep_failed_variant(void)
+{
+    char args[2048];
+    snprintf(args, sizeof args, "sweep " MODEL " --param m=1,0 --metric amplitude:position "
+             "--stop-time 1 --csv '%s'", tmp_path("failed.csv"));
+    CHECK(bs_test_cli(args, "failed") == 1);
+    bs_csv *t = bs_csv_read(tmp_path("failed.csv"));
+    CHECK(bs_csv_rows(t) == 2);
+    CHECK(bs_csv_get(t, 0, 3) > 0);
+    bs_csv_free(t);
+    /* the failed row: no metric, the status quoted (it has a comma) */
+    CHECK(contains(tmp_path("failed.csv"), ",complete\n1,2,0,,\"failed: "
+                   "tests/models/sweep_oscillator.yaml:23:31: block 'accel', parameter 'gain': "
+                   "division by zero\"\n"));
+    CHECK(contains(tmp_path("failed.out"), "  failed: tests/models/sweep_oscillator.yaml:23:31"));
+}
+
+/* --out keeps each variant's files. */
+void test_sweep_keep_outputs(void)
+{
+    char args[2048], dir[1024];
+    snprintf(dir, sizeof dir, "%s", tmp_path("kept"));
+    snprintf(args, sizeof args, "sweep " MODEL " --param c=1,2 --metric final:position "
+             "--stop-time 1 --out '%s'", dir);
+    CHECK(bs_test_cli(args, "kept") == 0);
+    char path[2048];
+    struct stat st;
+    snprintf(path, sizeof path, "%s/variant-000/position.csv", dir);
+    CHECK(stat(path, &st) == 0);
+    snprintf(path, sizeof path, "%s/variant-001/both.csv", dir);
+    CHECK(stat(path, &st) == 0);
+}
+
+/* Every label a scope writes into its CSV header is a signal a metric
+   can name (the sweep checks names before running, by the scope's rule);
+   a unit joins the metric's key. */
+void test_sweep_signal_labels(void)
+{
+    CHECK(bs_test_run("tests/models/sweep_labels.yaml", NULL, "sweep_labels", NULL) == 0);
+    const char *const scopes[] = {"plain", "wide", "named", "scaled", "scaled_named"};
+    for (int s = 0; s < 5; s++) {
+        char file[256];
+        snprintf(file, sizeof file, "%s.csv", scopes[s]);
+        bs_csv *t = bs_csv_read(bs_test_out("sweep_labels", file));
+        for (int col = 1; t && col < bs_csv_cols(t); col++) {
+            char args[2048];
+            snprintf(args, sizeof args, "sweep tests/models/sweep_labels.yaml --param a=1 "
+                     "--metric 'final:%s.%s' --csv '%s'", scopes[s], bs_csv_name(t, col),
+                     tmp_path("label.csv"));
+            if (bs_test_cli(args, "label") != 0)
+                bs_test_fail(__FILE__, __LINE__, "signal '%s' of scope '%s' refused",
+                             bs_csv_name(t, col), scopes[s]);
+        }
+        bs_csv_free(t);
+    }
+    char args[2048];
+    snprintf(args, sizeof args, "sweep tests/models/sweep_labels.yaml --param a=1,3 "
+             "--metric max:scaled --metric max:scaled_named.pos --csv '%s'",
+             tmp_path("units.csv"));
+    CHECK(bs_test_cli(args, "units") == 0);
+    bs_csv *t = bs_csv_read(tmp_path("units.csv"));
+    CHECK_STR(bs_csv_name(t, 3), "max:scaled [mm]");
+    CHECK_STR(bs_csv_name(t, 4), "max:scaled_named.pos [m]");
+    CHECK(bs_csv_get(t, 1, 3) > 1000 * bs_csv_get(t, 1, 4) - 1e-9);
+    bs_csv_free(t);
+}
+
+/* Each bad argument: status 2, the message, and no output directory. */
+void test_sweep_bad_arguments(void)
+{
+    static const struct {
+        const char *args, *message;
+    } cases[] = {
+        {"--param cc=1 --metric amplitude:position",
+         "--param cc: the model has no parameter 'cc' (did you mean 'c'?)"},
+        {"--param c=1 --tie kk=c --metric amplitude:position",
+         "--tie kk: the model has no parameter 'kk' (did you mean 'k'?)"},
+        {"--param c=1 --tie k=2*cx --metric amplitude:position", "--tie k=2*cx: unknown name 'cx'"},
+        {"--param c=1 --metric amplitude:positon",
+         "the model has no block 'positon' (did you mean 'position'?)"},
+        {"--param c=1 --metric amplitude:x", "block 'x' is an integrator, not a scope"},
+        {"--param c=1 --metric amplitude:both", "scope 'both' has 2 signals (x, v): name one"},
+        {"--param c=1 --metric amplitude:both.q",
+         "scope 'both' has no signal 'q' (its signals: x, v)"},
+        {"--param c=1 --metric ampl:position", "--metric ampl:position: expected KIND:BLOCK"},
+        {"--param c=1:0:2 --metric amplitude:position", "--param c=1:0:2: bad range"},
+        {"--param c=2:1:1 --metric amplitude:position", "--param c=2:1:1: bad range"},
+        {"--param c=1:2 --metric amplitude:position", "--param c=1:2: bad range"},
+        {"--param c=1,,2 --metric amplitude:position", "--param c: '' is not a number"},
+        {"--param 'c=linspace(1,2,0)' --metric amplitude:position", "the count must be"},
+        {"--param c=1 --metric amplitude:position --shard 0/2", "--shard 0/2: bad shard"},
+        {"--param c=1 --metric amplitude:position --shard 3/2", "--shard 3/2: bad shard"},
+        {"--param c=1 --metric amplitude:position --shard two", "--shard two: bad shard"},
+        {"--param c=1 --metric amplitude:position --jobs 0", "--jobs 0: expected a whole number"},
+        {"--param c=1 --param c=2 --metric amplitude:position", "parameter 'c' is given twice"},
+        {"--param c=1 -p c=2 --metric amplitude:position", "-p c: 'c' is swept or tied"},
+        {"--metric amplitude:position", "give at least one --param"},
+        {"--param c=1", "give at least one --metric"},
+        {"--param c=1 --metric amplitude:position --frobnicate 1", "unknown option '--frobnicate'"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char args[2048], dir[1024], tag[32];
+        struct stat st;
+        snprintf(tag, sizeof tag, "bad%zu", i);
+        snprintf(dir, sizeof dir, "%s", tmp_path(tag));
+        snprintf(args, sizeof args, "sweep " MODEL " %s --out '%s'", cases[i].args, dir);
+        int status = bs_test_cli(args, tag);
+        if (status != 2)
+            bs_test_fail(__FILE__, __LINE__, "'%s': exit status %d, want 2", cases[i].args, status);
+        char err[1024];
+        snprintf(err, sizeof err, "%s.err", tag);
+        CHECK(contains(tmp_path(err), cases[i].message));
+        CHECK(stat(dir, &st) != 0);     /* nothing ran */
+    }
+    CHECK(bs_test_cli("sweep --help", "sweep_help") == 0);
+    CHECK(contains(tmp_path("sweep_help.out"), "usage: blocksim sweep MODEL"));
+}

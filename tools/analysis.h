@@ -1,0 +1,69 @@
+/*
+ * analysis.h -- what the analysis commands share: their options (parsed
+ * once, from the tables in cmd_analysis.c), loading and linearizing the
+ * model, and the JSON pieces every one of them prints.  linearize, tf and
+ * freqresp live in cmd_analysis.c, modes in cmd_modes.c.
+ */
+#ifndef BS_ANALYSIS_H
+#define BS_ANALYSIS_H
+
+#include <stdio.h>
+
+#include "cli.h"
+
+#define ANALYSIS_MAX_LIST 256  /* names per list option                      */
+#define ANALYSIS_PI 3.14159265358979323846
+
+enum { C_LINEARIZE, C_MODES, C_TF, C_FREQRESP };   /* the commands          */
+
+enum {                         /* the options, as bits of a command's mask    */
+    O_INPUT = 1 << 0, O_OUTPUT = 1 << 1, O_STATES = 1 << 2, O_PARAM = 1 << 3,
+    O_JSON = 1 << 4, O_NORMALIZE = 1 << 5, O_SHAPE = 1 << 6, O_IC = 1 << 7,
+    O_MODE = 1 << 8, O_DECOMPOSE = 1 << 9, O_SCALE = 1 << 10, O_FROM = 1 << 11,
+    O_TO = 1 << 12, O_POINTS = 1 << 13, O_AT = 1 << 14, O_CSV = 1 << 15, O_STEADY = 1 << 16
+};
+
+typedef struct {
+    int command;               /* C_*                                        */
+    int given;                 /* O_* seen on the command line               */
+    const char *model;         /* the MODEL file                             */
+    const char *inputs[ANALYSIS_MAX_LIST];   /* --input, "name*s^k" kept     */
+    const char *outputs[ANALYSIS_MAX_LIST];  /* --output                     */
+    const char *states[ANALYSIS_MAX_LIST];   /* --states blocks              */
+    const char *shape[ANALYSIS_MAX_LIST];    /* --shape-states               */
+    int n_inputs, n_outputs, n_states, n_shape;
+    const char *ic_param[ANALYSIS_MAX_LIST]; /* --ic-overrides PARAM=STATE   */
+    const char *ic_state[ANALYSIS_MAX_LIST];
+    int n_ic;
+    bs_override ov[BS_CLI_MAX_OVERRIDES];    /* -p                           */
+    int n_ov;
+    const char *normalize, *scale, *csv;     /* --normalize, --scale, --csv  */
+    int json, decompose, steady;             /* switches                     */
+    int mode, points;                        /* --mode (0: all), --points    */
+    double from, to, at;                     /* --from, --to, --at           */
+} analysis_args;
+
+/* Parse argv (argv[0] is the command) into *a: 0, 1 after --help (the
+   caller exits 0), 2 after a message on stderr. */
+int analysis_parse(int command, int argc, char **argv, analysis_args *a);
+
+/* Load a->model with these overrides, linearize it with these inputs and
+   a->outputs, keep a->states.  0, or the exit status after a message;
+   *m and *l are set (maybe NULL) either way, and the caller frees them. */
+int analysis_build(const analysis_args *a, const bs_override *ov, int n_ov,
+                   const char *const *inputs, int n_inputs, bs_model **m, bs_linear **l);
+int analysis_fail(const bs_error *err);      /* print; 2 or 1               */
+void analysis_warn_nonlinear(const bs_linear *l);
+/* State names (or a block's name for all its states) to indices. */
+int analysis_states(const bs_linear *l, const char *option, const char *const *names,
+                    int n, int *index, int *count);
+void analysis_print_states(FILE *f, const bs_linear *l, const char *label);
+
+/* JSON: {"model", "linear", "nonlinear_block", "states" -- left open. */
+void analysis_json_head(FILE *f, const analysis_args *a, const bs_linear *l);
+void analysis_json_key(FILE *f, const char *key);          /* "key": */
+/* sep "key": value, e.g. (", ", "zeta", 0.25) */
+void analysis_json_field(FILE *f, const char *sep, const char *key, double value);
+void analysis_json_numbers(FILE *f, const double *v, int n);
+
+#endif

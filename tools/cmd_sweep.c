@@ -1,0 +1,929 @@
+/*
+ * cmd_sweep.c -- `blocksim sweep`: run a model over a grid of parameter
+ * values, in parallel, and tabulate metrics of its scopes' signals.
+ *
+ *   blocksim sweep MODEL --param NAME=VALUES... [--tie NAME=EXPR]...
+ *                  --metric KIND:BLOCK[.SIGNAL]... [-p NAME=VALUE]...
+ *                  [--stop-time T] [--jobs N] [--shard K/N] [--out DIR]
+ *                  [--csv FILE] [--json]
+ *   blocksim sweep --merge FILE... [--csv FILE] [--json]
+ *
+ * How it works.  The arguments are checked whole before anything runs:
+ * the model is loaded once (with the fixed -p overrides) and every swept
+ * or tied name must be one of its parameters, every metric a signal of
+ * one of its scopes, every tie expression must evaluate.  The variants
+ * are the Cartesian product of the --param value lists, the first --param
+ * varying slowest; variant i (0-based) runs only if i % N == K - 1 under
+ * --shard K/N.  Each variant is one child process (fork): it loads the
+ * model with -p NAME=<value> for every swept and tied parameter (ties
+ * evaluated with bs_expr_eval over the variant's values), runs it into
+ * its own output directory, and sends its metrics back through a pipe as
+ * one fixed-size record (smaller than PIPE_BUF, so written atomically and
+ * readable after the child has exited).  At most --jobs children run at
+ * once (default: the online CPUs).  A variant is a separate process, so
+ * the numbers do not depend on --jobs or --shard.  Output directories are
+ * DIR/variant-NNN with --out DIR, else a scratch directory under /tmp
+ * that is removed at the end.
+ *
+ * Values: a list "1000,3000,6000", a range "1000:500:6000" (start:step:
+ * stop, stop included when it is within 1e-9 steps of a multiple of the
+ * step, and then exactly), or "linspace(1000,6000,11)".  Each number may
+ * be an expression ("2*pi").  Metric kinds, from the scope's results:
+ * amplitude (steady, (max - min)/2 over the steady window), peak
+ * (max(|min|, |max|) over the run), rms (steady window), final, min, max.
+ *
+ * The table (CSV with --csv FILE; JSON with --json; readable otherwise).
+ * CSV columns, in this order, one row per variant in index order:
+ *   index      the variant's index, 0-based, in the whole sweep
+ *   variants   the number of variants in the whole sweep (so that a merge
+ *              can tell a missing shard)
+ *   NAME...    each swept parameter, in --param order, then each tied one
+ *   METRIC...  each metric, keyed "KIND:BLOCK" or "KIND:BLOCK.SIGNAL" as
+ *              written, then " [UNIT]" when the scope gives its signal a
+ *              unit, e.g. "amplitude:fig11_bounce [mm]"; empty if failed
+ *   status     "complete", or "failed: <message>"
+ * Numbers are %.17g (they read back to the same doubles); a field with a
+ * comma or quote is quoted as in RFC 4180.  JSON, one object:
+ *   {"model": "m.yaml" | null, "variants": 12,
+ *    "parameters": ["c1", "c2"], "metrics": ["amplitude:fig11_bounce [mm]"],
+ *    "rows": [{"index": 0, "parameters": {"c1": 1000, "c2": 1000},
+ *              "metrics": {"amplitude:fig11_bounce [mm]": 0.0412},
+ *              "status": "complete" | "failed", "message": null | "..."}]}
+ * Exit status: 0 every variant complete, 1 some failed, 2 bad arguments
+ * (nothing run) or a bad merge, 130 interrupted (the rows so far kept).
+ *
+ * Cluster recipes (one shard per task; then one merge).
+ *
+ *   Slurm job array, 8 tasks of 16 cores each:
+ *     #!/bin/sh
+ *     #SBATCH --array=1-8
+ *     #SBATCH --cpus-per-task=16
+ *     blocksim sweep models/suspension.yaml --param 'c1=linspace(500,6000,112)' \
+ *         --tie c2=c1 --metric amplitude:fig11_bounce --metric amplitude:fig11_pitch \
+ *         --shard "$SLURM_ARRAY_TASK_ID/8" --jobs "$SLURM_CPUS_PER_TASK" \
+ *         --csv "shard-$SLURM_ARRAY_TASK_ID.csv"
+ *   submitted with `jobid=$(sbatch --parsable sweep.sh)`, then
+ *     sbatch --dependency=afterok:$jobid \
+ *         --wrap 'blocksim sweep --merge shard-*.csv --csv sweep.csv'
+ *
+ *   GNU parallel over ssh (blocksim installed on every host; a shared
+ *   directory, or --transferfile/--return to copy the files):
+ *     parallel --sshlogin 16/node1,16/node2 --workdir "$PWD" \
+ *         --transferfile models/suspension.yaml --return shard-{}.csv --cleanup \
+ *         blocksim sweep models/suspension.yaml "'c1=linspace(500,6000,112)'" ... \
+ *             --shard {}/4 --jobs 16 --csv shard-{}.csv ::: 1 2 3 4
+ *   (with --param before the quoted spec), then
+ *     blocksim sweep --merge shard-*.csv --csv sweep.csv
+ *   The merge sorts by index, and fails on a duplicate or missing index.
+ */
+#define _XOPEN_SOURCE 700      /* nftw, to remove the scratch directory */
+
+#include <errno.h>
+#include <ftw.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "expr.h"
+#include "model.h"    /* the blocks of a loaded model: checking --metric */
+#include "sweep_table.h"
+
+#define MAX_PARAMS BS_SWEEP_MAX_PARAMS   /* swept + tied                  */
+#define MAX_METRICS BS_SWEEP_MAX_METRICS
+#define MAX_VARIANTS 1000000
+#define MAX_SIGNALS 256        /* per scope                                  */
+#define NAME_SIZE BS_SWEEP_NAME_SIZE
+#define MESSAGE_SIZE BS_SWEEP_MESSAGE_SIZE
+
+static const char sweep_usage[] =
+    "usage: blocksim sweep MODEL --param NAME=VALUES... [--tie NAME=EXPR]...\n"
+    "                      --metric KIND:BLOCK[.SIGNAL]... [-p NAME=VALUE]...\n"
+    "                      [--stop-time T] [--jobs N] [--shard K/N] [--out DIR]\n"
+    "                      [--csv FILE] [--json]\n"
+    "       blocksim sweep --merge FILE... [--csv FILE] [--json]\n"
+    "\n"
+    "  --param NAME=VALUES  sweep a model parameter over 1000,3000,6000 (a list),\n"
+    "                       1000:500:6000 (start:step:stop) or linspace(1000,6000,11);\n"
+    "                       several --param sweep their Cartesian product\n"
+    "  --tie NAME=EXPR      set a parameter from the swept ones in each variant (c2=c1)\n"
+    "  --metric KIND:BLOCK[.SIGNAL]  a number per variant from a scope's signal;\n"
+    "                       KIND: amplitude, peak, rms, final, min, max\n"
+    "  -p NAME=VALUE        a fixed override for every variant\n"
+    "  --stop-time T        simulate each variant to T\n"
+    "  --jobs N             variants run at once (default: the online CPUs)\n"
+    "  --shard K/N          run only the variants i with i % N == K-1\n"
+    "  --out DIR            keep each variant's files in DIR/variant-NNN/\n"
+    "  --csv FILE           write the table as CSV; --json prints it as JSON\n"
+    "  --merge FILE...      join shards' CSV tables into one\n"
+    "\n"
+    "exit status: 0 all complete, 1 some variants failed, 2 bad arguments, 130 interrupted\n";
+
+static volatile sig_atomic_t interrupted;
+
+static void on_sigint(int sig)
+{
+    (void)sig;
+    interrupted = 1;
+}
+
+enum { K_AMPLITUDE, K_PEAK, K_RMS, K_FINAL, K_MIN, K_MAX };
+static const char *const kind_names[] = {"amplitude", "peak", "rms", "final", "min", "max",
+                                         NULL};
+
+typedef struct {
+    char name[NAME_SIZE];      /* model parameter                            */
+    double *values;            /* swept: its values; tied: NULL              */
+    int n;                     /* number of values                           */
+    const char *expr;          /* tied: expression of the swept names        */
+} parameter;
+
+typedef struct {
+    int kind;                  /* K_*                                        */
+    char block[NAME_SIZE];     /* the scope                                  */
+    char signal[NAME_SIZE];    /* the signal's label, as the scope reports it */
+    char key[3 * NAME_SIZE];   /* the table's column name                    */
+} metric;
+
+typedef struct {
+    const char *model;         /* MODEL, or NULL for --merge                 */
+    parameter params[MAX_PARAMS]; /* swept, then tied                        */
+    int n_swept, n_tied;
+    metric metrics[MAX_METRICS];
+    int n_metrics;
+    bs_override fixed[BS_CLI_MAX_OVERRIDES]; /* -p                           */
+    int n_fixed;
+    double stop_time;          /* NAN: the model's                           */
+    int jobs;                  /* children at once                           */
+    int shard_k, shard_n;      /* run i with i % shard_n == shard_k - 1      */
+    const char *out_dir;       /* --out, or NULL: scratch                    */
+    const char *csv;           /* --csv FILE, or NULL                        */
+    int json;                  /* --json                                     */
+    char **merge;              /* --merge files                              */
+    int n_merge;
+} sweep_args;
+
+/* ---- Values: lists, ranges, linspace -------------------------------------- */
+
+static int number(const char *text, const char *what, double *out)
+{
+    bs_vars *none = bs_vars_new();
+    bs_expr_error e;
+    int rc = none ? bs_expr_eval(text, none, out, &e) : -1;
+    bs_vars_free(none);
+    if (rc)
+        return bs_cli_usage_error("sweep: %s: '%s' is not a number (%s)", what, text,
+                                  none ? e.message : "out of memory");
+    return 0;
+}
+
+/* Split text at commas (outside parentheses) into at most max parts. */
+static int split_commas(char *text, char **parts, int max)
+{
+    int n = 0, depth = 0;
+    parts[n++] = text;
+    for (char *p = text; *p; p++) {
+        depth += (*p == '(') - (*p == ')');
+        if (*p == ',' && depth == 0) {
+            if (n == max)
+                return -1;
+            *p = 0;
+            parts[n++] = p + 1;
+        }
+    }
+    return n;
+}
+
+static int range_values(parameter *p, const char *spec, double start, double step, double stop)
+{
+    if (!(step != 0) || !isfinite(start) || !isfinite(step) || !isfinite(stop))
+        return bs_cli_usage_error("sweep: --param %s=%s: bad range (the step must be nonzero)",
+                                  p->name, spec);
+    double steps = (stop - start) / step;
+    if (steps < -1e-9)
+        return bs_cli_usage_error("sweep: --param %s=%s: bad range (a step of %g never gets "
+                                  "from %g to %g)", p->name, spec, step, start, stop);
+    if (steps > MAX_VARIANTS)
+        return bs_cli_usage_error("sweep: --param %s=%s: more than %d values", p->name, spec,
+                                  MAX_VARIANTS);
+    p->n = (int)floor(steps + 1e-9) + 1;
+    p->values = malloc((size_t)p->n * sizeof *p->values);
+    if (!p->values)
+        return bs_cli_usage_error("sweep: out of memory");
+    for (int i = 0; i < p->n; i++)
+        p->values[i] = start + i * step;
+    if (fabs(p->values[p->n - 1] - stop) <= 1e-9 * fabs(step))
+        p->values[p->n - 1] = stop;   /* 0.1:0.1:0.3 ends at 0.3 exactly */
+    return 0;
+}
+
+static int linspace_values(parameter *p, const char *spec, char *inner)
+{
+    char *parts[3];
+    double a, b, n;
+    char what[NAME_SIZE + 16];
+    snprintf(what, sizeof what, "--param %s", p->name);
+    if (split_commas(inner, parts, 3) != 3)
+        return bs_cli_usage_error("sweep: --param %s=%s: expected linspace(first,last,count)",
+                                  p->name, spec);
+    if (number(parts[0], what, &a) || number(parts[1], what, &b) || number(parts[2], what, &n))
+        return 2;
+    if (!(n >= 1 && n <= MAX_VARIANTS && n == floor(n)))
+        return bs_cli_usage_error("sweep: --param %s=%s: the count must be a whole number "
+                                  "from 1 to %d", p->name, spec, MAX_VARIANTS);
+    p->n = (int)n;
+    p->values = malloc((size_t)p->n * sizeof *p->values);
+    if (!p->values)
+        return bs_cli_usage_error("sweep: out of memory");
+    for (int i = 0; i < p->n; i++)
+        p->values[i] = p->n == 1 ? a : a + (b - a) * i / (p->n - 1);
+    p->values[p->n - 1] = p->n == 1 ? a : b;
+    return 0;
+}
+
+/* NAME=VALUES into a swept parameter (arg is modified). */
+static int parse_values(char *arg, parameter *p)
+{
+    char *eq = strchr(arg, '=');
+    if (!eq || eq == arg || !eq[1])
+        return bs_cli_usage_error("sweep: --param %s: expected NAME=VALUES", arg);
+    *eq = 0;
+    snprintf(p->name, sizeof p->name, "%s", arg);
+    char *spec = eq + 1, copy[1024];
+    snprintf(copy, sizeof copy, "%s", spec);
+    size_t len = strlen(copy);
+    char what[NAME_SIZE + 16];
+    snprintf(what, sizeof what, "--param %s", p->name);
+    if (strncmp(copy, "linspace(", 9) == 0 && copy[len - 1] == ')') {
+        copy[len - 1] = 0;
+        return linspace_values(p, spec, copy + 9);
+    }
+    if (strchr(copy, ':')) {
+        char *first = copy, *second = strchr(first, ':'), *third;
+        *second++ = 0;
+        if (!(third = strchr(second, ':')) || strchr(third + 1, ':'))
+            return bs_cli_usage_error("sweep: --param %s=%s: bad range (expected "
+                                      "start:step:stop)", p->name, spec);
+        *third++ = 0;
+        double a, step, b;
+        if (number(first, what, &a) || number(second, what, &step) || number(third, what, &b))
+            return 2;
+        return range_values(p, spec, a, step, b);
+    }
+    char *parts[4096];
+    int n = split_commas(copy, parts, 4096);
+    if (n < 0)
+        return bs_cli_usage_error("sweep: --param %s: more than 4096 values in a list", p->name);
+    p->values = malloc((size_t)n * sizeof *p->values);
+    if (!p->values)
+        return bs_cli_usage_error("sweep: out of memory");
+    for (p->n = 0; p->n < n; p->n++)
+        if (number(parts[p->n], what, &p->values[p->n]))
+            return 2;
+    return 0;
+}
+
+/* ---- Arguments ----------------------------------------------------------------- */
+
+static int parse_int(const char *text, long least, long most, long *out)
+{
+    char *end;
+    errno = 0;
+    *out = strtol(text, &end, 10);
+    return end == text || *end || errno || *out < least || *out > most ? -1 : 0;
+}
+
+static int parse_shard(const char *text, sweep_args *a)
+{
+    char copy[64], *slash;
+    long k, n;
+    snprintf(copy, sizeof copy, "%s", text);
+    if (!(slash = strchr(copy, '/')))
+        return -1;
+    *slash = 0;
+    if (parse_int(copy, 1, MAX_VARIANTS, &k) || parse_int(slash + 1, 1, MAX_VARIANTS, &n) || k > n)
+        return -1;
+    a->shard_k = (int)k;
+    a->shard_n = (int)n;
+    return 0;
+}
+
+static int parse_metric(const char *text, metric *m)
+{
+    const char *colon = strchr(text, ':');
+    m->kind = -1;
+    for (int k = 0; colon && kind_names[k]; k++)
+        if ((size_t)(colon - text) == strlen(kind_names[k]) &&
+            strncmp(text, kind_names[k], (size_t)(colon - text)) == 0)
+            m->kind = k;
+    if (m->kind < 0)
+        return bs_cli_usage_error("sweep: --metric %s: expected KIND:BLOCK[.SIGNAL] with KIND "
+                                  "one of amplitude, peak, rms, final, min, max", text);
+    const char *dot = strchr(colon + 1, '.');
+    size_t block_len = dot ? (size_t)(dot - colon - 1) : strlen(colon + 1);
+    if (block_len == 0 || block_len >= sizeof m->block || (dot && !dot[1]))
+        return bs_cli_usage_error("sweep: --metric %s: expected KIND:BLOCK[.SIGNAL]", text);
+    snprintf(m->block, sizeof m->block, "%.*s", (int)block_len, colon + 1);
+    snprintf(m->signal, sizeof m->signal, "%s", dot ? dot + 1 : "");
+    snprintf(m->key, sizeof m->key, "%s", text);
+    return 0;
+}
+
+/* Options that take a value, and what to do with it. */
+static int take_option(sweep_args *a, const char *opt, char *value)
+{
+    long n;
+    if ((strcmp(opt, "--param") == 0 || strcmp(opt, "--tie") == 0) &&
+        a->n_swept + a->n_tied == MAX_PARAMS)
+        return bs_cli_usage_error("sweep: at most %d parameters, swept and tied", MAX_PARAMS);
+    if (strcmp(opt, "--param") == 0) {
+        memmove(&a->params[a->n_swept + 1], &a->params[a->n_swept],  /* tied ones last */
+                (size_t)a->n_tied * sizeof a->params[0]);
+        memset(&a->params[a->n_swept], 0, sizeof a->params[0]);
+        return parse_values(value, &a->params[a->n_swept++]);
+    }
+    if (strcmp(opt, "--tie") == 0) {
+        char *eq = strchr(value, '=');
+        if (!eq || eq == value || !eq[1])
+            return bs_cli_usage_error("sweep: --tie %s: expected NAME=EXPRESSION", value);
+        *eq = 0;
+        parameter *p = &a->params[a->n_swept + a->n_tied++];
+        snprintf(p->name, sizeof p->name, "%s", value);
+        p->expr = eq + 1;
+        return 0;
+    }
+    if (strcmp(opt, "--metric") == 0) {
+        if (a->n_metrics == MAX_METRICS)
+            return bs_cli_usage_error("sweep: at most %d metrics", MAX_METRICS);
+        return parse_metric(value, &a->metrics[a->n_metrics++]);
+    }
+    if (strcmp(opt, "-p") == 0)
+        return bs_cli_override(value, a->fixed, &a->n_fixed);
+    if (strcmp(opt, "--stop-time") == 0) {
+        char *end;
+        a->stop_time = strtod(value, &end);
+        if (*end || end == value || !isfinite(a->stop_time))
+            return bs_cli_usage_error("sweep: --stop-time %s: not a number", value);
+    } else if (strcmp(opt, "--jobs") == 0) {
+        if (parse_int(value, 1, 4096, &n))
+            return bs_cli_usage_error("sweep: --jobs %s: expected a whole number from 1 to 4096",
+                                      value);
+        a->jobs = (int)n;
+    } else if (strcmp(opt, "--shard") == 0) {
+        if (parse_shard(value, a))
+            return bs_cli_usage_error("sweep: --shard %s: bad shard (expected K/N with "
+                                      "1 <= K <= N, e.g. 2/8)", value);
+    } else if (strcmp(opt, "--out") == 0) {
+        a->out_dir = value;
+    } else if (strcmp(opt, "--csv") == 0) {
+        a->csv = value;
+    } else {
+        return -1;                   /* not an option with a value */
+    }
+    return 0;
+}
+
+static int parse_args(int argc, char **argv, sweep_args *a)
+{
+    memset(a, 0, sizeof *a);
+    a->stop_time = NAN;
+    a->shard_k = a->shard_n = 1;
+    long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+    a->jobs = cpus > 0 ? (int)cpus : 1;
+    a->merge = argv + 1;               /* --merge files are packed here */
+    int merging = 0;
+    for (int i = 1; i < argc; i++) {
+        char *arg = argv[i];
+        if (strcmp(arg, "--json") == 0) {
+            a->json = 1;
+        } else if (strcmp(arg, "--merge") == 0) {
+            merging = 1;
+        } else if (arg[0] == '-' && arg[1]) {
+            if (i + 1 == argc)
+                return bs_cli_usage_error("sweep: %s needs a value", arg);
+            int rc = take_option(a, arg, argv[i + 1]);
+            if (rc < 0)
+                return bs_cli_usage_error("sweep: unknown option '%s'", arg);
+            if (rc)
+                return rc;
+            i++;
+        } else if (merging) {
+            a->merge[a->n_merge++] = arg;
+        } else if (!a->model) {
+            a->model = arg;
+        } else {
+            return bs_cli_usage_error("sweep: unexpected argument '%s'", arg);
+        }
+    }
+    if (merging) {
+        if (a->model || a->n_swept || a->n_tied || a->n_metrics || a->n_fixed || a->out_dir ||
+            a->shard_n > 1 || !isnan(a->stop_time))
+            return bs_cli_usage_error("sweep --merge takes only FILE..., --csv FILE and --json");
+        if (a->n_merge == 0)
+            return bs_cli_usage_error("sweep --merge needs the shards' CSV files");
+        return 0;
+    }
+    if (!a->model)
+        return bs_cli_usage_error("sweep needs a MODEL file");
+    if (!a->n_swept)
+        return bs_cli_usage_error("sweep: give at least one --param NAME=VALUES");
+    if (!a->n_metrics)
+        return bs_cli_usage_error("sweep: give at least one --metric KIND:BLOCK[.SIGNAL]");
+    return 0;
+}
+
+/* ---- Checking the arguments against the model ------------------------------- */
+
+static int param_index(const bs_block *b, const char *name)
+{
+    for (int i = 0; b->type->params && b->type->params[i].name; i++)
+        if (strcmp(b->type->params[i].name, name) == 0)
+            return i;
+    return -1;
+}
+
+/* The labels a scope reports its signals under, by the rule of scope.c's
+   signal_label(): its `labels` parameter, else the drivers' names
+   (bs_input_label); then " [UNIT]" when it has a `unit`.  The engine has
+   no public way to ask before a run; test_sweep_signal_labels checks this
+   copy against the header of the CSV a run writes. */
+static int scope_labels(const bs_block *b, char (*labels)[NAME_SIZE], int max)
+{
+    int li = param_index(b, "labels"), ui = param_index(b, "unit"), n = 0;
+    const bs_value *given = li >= 0 && b->params[li].given ? &b->params[li] : NULL;
+    const char *unit = ui >= 0 ? b->params[ui].str : NULL;
+    for (int port = 0; port < b->n_in; port++) {
+        for (int k = 0; k < b->in_width[port] && n < max; k++, n++) {
+            if (given && n < given->n)
+                snprintf(labels[n], NAME_SIZE, "%s", given->strs[n]);
+            else
+                bs_input_label(&b->ctx, port, k, labels[n], NAME_SIZE);
+            size_t len = strlen(labels[n]);
+            if (unit)
+                snprintf(labels[n] + len, NAME_SIZE - len, " [%s]", unit);
+        }
+    }
+    return n;
+}
+
+static void list_labels(char (*labels)[NAME_SIZE], int n, char *buf, size_t size)
+{
+    size_t used = 0;
+    buf[0] = 0;
+    for (int i = 0; i < n && used < size; i++)
+        used += (size_t)snprintf(buf + used, size - used, "%s%s", i ? ", " : "", labels[i]);
+}
+
+/* The unit of a label "name [unit]", or NULL. */
+static const char *label_unit(const char *label, size_t *name_len)
+{
+    const char *open = strstr(label, " [");
+    size_t len = strlen(label);
+    if (!open || len < 3 || label[len - 1] != ']')
+        return NULL;
+    *name_len = (size_t)(open - label);
+    return open + 2;
+}
+
+/* Resolve m against the model: its block must be a scope and its signal
+   one of the scope's (the only one when none is named). */
+static int check_metric(const bs_model *model, metric *m)
+{
+    int bi = bs_block_find(model, m->block);
+    if (bi < 0) {
+        const char *names[4096];
+        int n = 0;
+        for (int i = 0; i < model->n_blocks && n < 4096; i++)
+            names[n++] = model->blocks[i].name;
+        const char *near = bs_closest_name(m->block, names, (size_t)n);
+        return bs_cli_usage_error("sweep: --metric %s: the model has no block '%s'%s%s%s",
+                                  m->key, m->block, near ? " (did you mean '" : "",
+                                  near ? near : "", near ? "'?)" : "");
+    }
+    const bs_block *b = &model->blocks[bi];
+    if (strcmp(b->type->name, "scope") != 0)
+        return bs_cli_usage_error("sweep: --metric %s: block '%s' is a%s %s, not a scope "
+                                  "(metrics are of scope signals)", m->key, m->block,
+                                  strchr("aeiou", b->type->name[0]) ? "n" : "", b->type->name);
+    static char labels[MAX_SIGNALS][NAME_SIZE];
+    char list[2048];
+    int n = scope_labels(b, labels, MAX_SIGNALS), found = -1, unit_written = 0;
+    list_labels(labels, n, list, sizeof list);
+    for (int i = 0; i < n && m->signal[0]; i++) {
+        size_t name_len = 0;
+        const char *unit = label_unit(labels[i], &name_len);
+        if (strcmp(labels[i], m->signal) == 0)
+            found = i, unit_written = 1;
+        else if (unit && strlen(m->signal) == name_len &&
+                 strncmp(labels[i], m->signal, name_len) == 0)
+            found = i;
+    }
+    if (!m->signal[0] && n != 1)
+        return bs_cli_usage_error("sweep: --metric %s: scope '%s' has %d signals (%s): name "
+                                  "one, as %s.<signal>", m->key, m->block, n, list, m->key);
+    if (!m->signal[0])
+        found = 0;
+    if (found < 0)
+        return bs_cli_usage_error("sweep: --metric %s: scope '%s' has no signal '%s' (its "
+                                  "signals: %s)", m->key, m->block, m->signal, list);
+    size_t name_len;
+    const char *unit = label_unit(labels[found], &name_len);
+    if (unit && !unit_written) {       /* unit is "mm]": the label's tail */
+        size_t len = strlen(m->key);
+        snprintf(m->key + len, sizeof m->key - len, " [%s", unit);
+    }
+    if (snprintf(m->signal, sizeof m->signal, "%s", labels[found]) >= (int)sizeof m->signal)
+        return bs_cli_usage_error("sweep: --metric %s: signal name too long", m->key);
+    return 0;
+}
+
+static int check_name(const bs_model *model, const char *option, const char *name)
+{
+    double v;
+    if (bs_vars_get(model->vars, name, &v) == 0)
+        return 0;
+    size_t n = bs_vars_count(model->vars);
+    const char **names = malloc((n + 1) * sizeof *names);
+    for (size_t i = 0; names && i < n; i++)
+        names[i] = bs_vars_name(model->vars, i);
+    const char *near = names ? bs_closest_name(name, names, n) : NULL;
+    int rc = bs_cli_usage_error("sweep: %s %s: the model has no parameter '%s'%s%s%s", option,
+                                name, name, near ? " (did you mean '" : "", near ? near : "",
+                                near ? "'?)" : "");
+    free(names);
+    return rc;
+}
+
+/* Values of variant i: params[0..n_swept) swept, then the tied ones.
+   Returns 0, or -1 with the tie's error in msg. */
+static int variant_values(const sweep_args *a, int i, double *values, char *msg, size_t size)
+{
+    int stride = 1;
+    for (int p = a->n_swept - 1; p >= 0; p--) {
+        values[p] = a->params[p].values[(i / stride) % a->params[p].n];
+        stride *= a->params[p].n;
+    }
+    bs_vars *vars = bs_vars_new();
+    int rc = vars ? 0 : -1;
+    for (int p = 0; rc == 0 && p < a->n_swept; p++)
+        rc = bs_vars_set(vars, a->params[p].name, values[p]);
+    for (int t = 0; rc == 0 && t < a->n_tied; t++) {
+        const parameter *p = &a->params[a->n_swept + t];
+        bs_expr_error e;
+        if (bs_expr_eval(p->expr, vars, &values[a->n_swept + t], &e)) {
+            snprintf(msg, size, "--tie %s=%s: %s (at character %d)", p->name, p->expr,
+                     e.message, e.offset + 1);
+            rc = -2;
+        } else {
+            rc = bs_vars_set(vars, p->name, values[a->n_swept + t]);
+        }
+    }
+    if (rc == -1)
+        snprintf(msg, size, "out of memory");
+    bs_vars_free(vars);
+    return rc ? -1 : 0;
+}
+
+static int count_variants(const sweep_args *a, int *n)
+{
+    double total = 1;
+    for (int p = 0; p < a->n_swept; p++)
+        total *= a->params[p].n;
+    if (total > MAX_VARIANTS)
+        return bs_cli_usage_error("sweep: %.0f variants; at most %d", total, MAX_VARIANTS);
+    *n = (int)total;
+    return 0;
+}
+
+/* Everything that can be wrong with the command line, before any run. */
+static int check_args(sweep_args *a, int *n_variants)
+{
+    for (int p = 0; p < a->n_swept + a->n_tied; p++) {
+        for (int q = 0; q < p; q++)
+            if (strcmp(a->params[p].name, a->params[q].name) == 0)
+                return bs_cli_usage_error("sweep: parameter '%s' is given twice",
+                                          a->params[p].name);
+        for (int f = 0; f < a->n_fixed; f++)
+            if (strcmp(a->params[p].name, a->fixed[f].name) == 0)
+                return bs_cli_usage_error("sweep: -p %s: '%s' is swept or tied; drop the -p",
+                                          a->fixed[f].name, a->fixed[f].name);
+    }
+    if (count_variants(a, n_variants))
+        return 2;
+    bs_model *model = bs_cli_load(a->model, a->fixed, a->n_fixed);
+    if (!model)
+        return 2;
+    int rc = 0;
+    for (int p = 0; rc == 0 && p < a->n_swept + a->n_tied; p++)
+        rc = check_name(model, p < a->n_swept ? "--param" : "--tie", a->params[p].name);
+    for (int m = 0; rc == 0 && m < a->n_metrics; m++)
+        rc = check_metric(model, &a->metrics[m]);
+    for (int m = 0; rc == 0 && m < a->n_metrics; m++)
+        for (int q = 0; q < m; q++)
+            if (strcmp(a->metrics[m].key, a->metrics[q].key) == 0)
+                rc = bs_cli_usage_error("sweep: --metric %s is given twice", a->metrics[m].key);
+    bs_model_free(model);
+    double values[MAX_PARAMS];
+    char msg[MESSAGE_SIZE];
+    if (rc == 0 && a->n_tied && variant_values(a, 0, values, msg, sizeof msg))
+        rc = bs_cli_usage_error("sweep: %s", msg);
+    return rc;
+}
+
+/* ---- One variant, in a child process ------------------------------------------ */
+
+/* What a child sends back: smaller than PIPE_BUF, so one atomic write. */
+typedef struct {
+    int failed;                /* 0: complete                                */
+    int interrupted;           /* stopped by Ctrl-C                          */
+    double metrics[MAX_METRICS];
+    char message[MESSAGE_SIZE];
+} report;
+
+static double metric_value(const bs_results *r, const metric *m, int *ok)
+{
+    double lo, hi, v = NAN;
+    const char *key = m->kind == K_PEAK ? "min" : kind_names[m->kind];
+    *ok = bs_results_get(r, m->block, m->signal, key, m->kind == K_PEAK ? &lo : &v) == 0;
+    if (*ok && m->kind == K_PEAK) {
+        *ok = bs_results_get(r, m->block, m->signal, "max", &hi) == 0;
+        v = fmax(fabs(lo), fabs(hi));
+    }
+    return v;
+}
+
+static void run_variant(const sweep_args *a, int index, const char *dir, report *out)
+{
+    double values[MAX_PARAMS];
+    char texts[MAX_PARAMS][40];
+    bs_override ov[BS_CLI_MAX_OVERRIDES + MAX_PARAMS];
+    memset(out, 0, sizeof *out);
+    for (int m = 0; m < a->n_metrics; m++)
+        out->metrics[m] = NAN;
+    out->failed = 1;
+    if (variant_values(a, index, values, out->message, sizeof out->message))
+        return;
+    int n = 0;
+    for (; n < a->n_fixed; n++)
+        ov[n] = a->fixed[n];
+    for (int p = 0; p < a->n_swept + a->n_tied; p++, n++) {
+        snprintf(texts[p], sizeof texts[p], "%.17g", values[p]);
+        ov[n].name = a->params[p].name;
+        ov[n].value = texts[p];
+    }
+    bs_error err;
+    bs_model *model = bs_model_load(a->model, ov, n, &err);
+    if (!model) {
+        bs_error_format(&err, out->message, sizeof out->message);
+        return;
+    }
+    bs_run_options opt = bs_run_defaults();
+    opt.stop_time = a->stop_time;
+    opt.out_dir = dir;
+    opt.stop_flag = &interrupted;
+    bs_results *r = NULL;
+    int rc = bs_model_run(model, &opt, &r, &err);
+    out->interrupted = rc == BS_E_INTERRUPTED;
+    if (rc)
+        bs_error_format(&err, out->message, sizeof out->message);
+    for (int m = 0; rc == 0 && r && m < a->n_metrics; m++) {
+        int ok;
+        out->metrics[m] = metric_value(r, &a->metrics[m], &ok);
+        if (!ok) {
+            snprintf(out->message, sizeof out->message, "scope '%.200s' reported no %s for "
+                     "'%.200s'", a->metrics[m].block, kind_names[a->metrics[m].kind],
+                     a->metrics[m].signal);
+            rc = -1;
+        }
+    }
+    out->failed = rc != 0;
+    bs_results_free(r);
+    bs_model_free(model);
+}
+
+/* ---- Running the variants: a pool of children ------------------------------ */
+
+typedef struct {
+    pid_t pid;                 /* 0: free                                    */
+    int fd;                    /* read end of its pipe                       */
+    int slot;                  /* its row in the table                       */
+} worker;
+
+static void variant_dir(const char *root, int index, int n_variants, char *buf, size_t size)
+{
+    int digits = 3;
+    for (int n = n_variants - 1; n >= 1000; n /= 10)
+        digits++;
+    snprintf(buf, size, "%s/variant-%0*d", root, digits, index);
+}
+
+static int start_child(const sweep_args *a, const char *root, int n_variants, int index,
+                       worker *w)
+{
+    int fds[2];
+    if (pipe(fds))
+        return -1;
+    fflush(NULL);
+    pid_t pid = fork();
+    if (pid < 0) {
+        close(fds[0]);
+        close(fds[1]);
+        return -1;
+    }
+    if (pid == 0) {
+        char dir[4096];
+        report rep;
+        close(fds[0]);
+        variant_dir(root, index, n_variants, dir, sizeof dir);
+        run_variant(a, index, dir, &rep);
+        ssize_t written = write(fds[1], &rep, sizeof rep);
+        _exit(written == (ssize_t)sizeof rep ? 0 : 3);
+    }
+    close(fds[1]);
+    w->pid = pid;
+    w->fd = fds[0];
+    return 0;
+}
+
+/* A child has exited: read its report into row r. */
+static void finish_child(worker *w, int status, const sweep_args *a, bs_sweep_row *r,
+                         int *interrupt_seen)
+{
+    report rep;
+    size_t got = 0;
+    ssize_t n;
+    while (got < sizeof rep && (n = read(w->fd, (char *)&rep + got, sizeof rep - got)) != 0) {
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n < 0)
+            break;
+        got += (size_t)n;
+    }
+    close(w->fd);
+    w->pid = 0;
+    if (got == sizeof rep) {
+        memcpy(r->metrics, rep.metrics, sizeof r->metrics);
+        r->failed = rep.failed;
+        snprintf(r->message, sizeof r->message, "%s", rep.message);
+        *interrupt_seen |= rep.interrupted;
+        return;
+    }
+    for (int m = 0; m < a->n_metrics; m++)
+        r->metrics[m] = NAN;
+    r->failed = 1;
+    if (WIFSIGNALED(status))
+        snprintf(r->message, sizeof r->message, "the run crashed (signal %d)", WTERMSIG(status));
+    else
+        snprintf(r->message, sizeof r->message, "the run ended without a report (status %d)",
+                 WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+}
+
+static void show_progress(int done, int total)
+{
+    if (isatty(STDERR_FILENO))
+        fprintf(stderr, "\r  sweep: %d of %d variants done ", done, total);
+}
+
+/* Run rows[0..n) (their index set) with at most a->jobs children.  Returns
+   the number of rows that have results (all, unless interrupted). */
+static int run_all(const sweep_args *a, const char *root, int n_variants, bs_sweep_row *rows,
+                   int n, int *interrupt_seen)
+{
+    int jobs = a->jobs < n ? a->jobs : n, next = 0, running = 0, done = 0;
+    worker *pool = calloc((size_t)(jobs > 0 ? jobs : 1), sizeof *pool);
+    char *have = calloc((size_t)n + 1, 1);
+    if (!pool || !have) {
+        free(pool);
+        free(have);
+        fprintf(stderr, "blocksim: sweep: out of memory\n");
+        return 0;
+    }
+    while (next < n || running > 0) {
+        for (int j = 0; j < jobs && next < n && !interrupted; j++) {
+            if (pool[j].pid)
+                continue;
+            if (start_child(a, root, n_variants, rows[next].index, &pool[j])) {
+                fprintf(stderr, "blocksim: sweep: cannot start a run: %s\n", strerror(errno));
+                interrupted = 1;
+                break;
+            }
+            pool[j].slot = next++;
+            running++;
+        }
+        if (running == 0)
+            break;
+        int status;
+        pid_t pid = waitpid(-1, &status, 0);
+        if (pid < 0) {
+            if (errno == EINTR)
+                continue;
+            break;
+        }
+        for (int j = 0; j < jobs; j++) {
+            if (pool[j].pid != pid)
+                continue;
+            finish_child(&pool[j], status, a, &rows[pool[j].slot], interrupt_seen);
+            have[pool[j].slot] = 1;
+            running--;
+            show_progress(++done, n);
+        }
+    }
+    if (isatty(STDERR_FILENO) && done)
+        fputc('\n', stderr);
+    int kept = 0;                      /* compact: the rows that ran */
+    for (int i = 0; i < n; i++)
+        if (have[i])
+            rows[kept++] = rows[i];
+    free(pool);
+    free(have);
+    return kept;
+}
+
+static int remove_entry(const char *path, const struct stat *st, int flag, struct FTW *ftw)
+{
+    (void)st;
+    (void)flag;
+    (void)ftw;
+    return remove(path) ? -1 : 0;
+}
+
+/* ---- The command ------------------------------------------------------------ */
+
+static void free_args(sweep_args *a)
+{
+    for (int p = 0; p < a->n_swept; p++)
+        free(a->params[p].values);
+}
+
+static int sweep(sweep_args *a)
+{
+    int n_variants = 0;
+    int rc = check_args(a, &n_variants);
+    if (rc)
+        return rc;
+    bs_sweep_table t;
+    memset(&t, 0, sizeof t);
+    t.model = a->model;
+    t.n_variants = n_variants;
+    t.n_params = a->n_swept + a->n_tied;
+    t.n_metrics = a->n_metrics;
+    for (int p = 0; p < t.n_params; p++)
+        snprintf(t.param_names[p], sizeof t.param_names[p], "%s", a->params[p].name);
+    for (int m = 0; m < t.n_metrics; m++)
+        snprintf(t.metric_names[m], sizeof t.metric_names[m], "%s", a->metrics[m].key);
+    int n = 0;
+    t.rows = calloc((size_t)n_variants / (size_t)a->shard_n + 1, sizeof *t.rows);
+    if (!t.rows) {
+        fprintf(stderr, "blocksim: sweep: out of memory\n");
+        return 1;
+    }
+    for (int i = a->shard_k - 1; i < n_variants; i += a->shard_n) {
+        t.rows[n].index = i;
+        char msg[MESSAGE_SIZE];
+        variant_values(a, i, t.rows[n].params, msg, sizeof msg);  /* ties: failures show later */
+        n++;
+    }
+    char scratch[] = "/tmp/blocksim-sweep-XXXXXX";
+    const char *root = a->out_dir;
+    if (root ? bs_mkdir_p(root) != 0 : mkdtemp(scratch) == NULL) {
+        fprintf(stderr, "blocksim: sweep: cannot create %s: %s\n", root ? root : scratch,
+                strerror(errno));
+        free(t.rows);
+        return 1;
+    }
+    if (!root)
+        root = scratch;
+    struct sigaction sa = {0}, old;
+    sa.sa_handler = on_sigint;
+    sigaction(SIGINT, &sa, &old);
+    int interrupt_seen = 0;
+    t.n_rows = run_all(a, root, n_variants, t.rows, n, &interrupt_seen);
+    sigaction(SIGINT, &old, NULL);
+    if (!a->out_dir && nftw(scratch, remove_entry, 16, FTW_DEPTH | FTW_PHYS) != 0)
+        fprintf(stderr, "blocksim: sweep: could not remove %s\n", scratch);
+    rc = bs_sweep_report(&t, a->json, a->csv);
+    free(t.rows);
+    if (interrupted || interrupt_seen) {
+        fprintf(stderr, "blocksim: sweep interrupted: %d of %d variants ran\n", t.n_rows, n);
+        return 130;
+    }
+    return rc;
+}
+
+int bs_cmd_sweep(int argc, char **argv)
+{
+    if (argc == 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {
+        fputs(sweep_usage, stdout);
+        return 0;
+    }
+    sweep_args a;
+    int rc = parse_args(argc, argv, &a);
+    if (rc == 0)
+        rc = a.n_merge ? bs_sweep_merge(a.merge, a.n_merge, a.json, a.csv) : sweep(&a);
+    free_args(&a);
+    return rc;
+}

@@ -1,0 +1,42 @@
+/*
+ * plot.h -- pictures of the CSV files blocksim writes, through PLplot.
+ *
+ * One call turns one CSV into NAME.png and NAME.svg.  The kind of file is
+ * read from its header:
+ *   scope   "t,<labels>"                    signals against t (s), linear
+ *   psd     "f_hz,omega_rad_s,<labels>"     densities against omega (rad/s),
+ *                                           log density axis
+ *   sweep   "index,variants,...,status"     one panel per metric against
+ *                                           the first swept parameter
+ *   other   first column x, the others as lines
+ * PLplot runs in-process, one stream per picture, silent on success.
+ */
+#ifndef BS_PLOT_H
+#define BS_PLOT_H
+
+#include <stddef.h>
+
+#include "blocksim.h"
+
+typedef struct {
+    int width, height;         /* PNG size in pixels; the SVG's in points    */
+    const char *title;         /* the whole title; NULL: "<kind> '<name>'"   */
+    const char *name;          /* the block named by the default title;
+                                  NULL: the file's name less .csv/.partial  */
+} bs_plot_options;
+
+bs_plot_options bs_plot_defaults(void);    /* 960 x 600, titles from the file */
+
+/* Plot the CSV file `csv` into <base>.png and <base>.svg.  Returns 0, or
+   -1 with a message (naming the file) in err[0..err_size). */
+int bs_plot_csv(const char *csv, const char *base, const bs_plot_options *opt,
+                char *err, size_t err_size);
+
+/* After a run: each file of r ending in .csv gets NAME.png and NAME.svg
+   beside it (NAME: the path less ".csv"; a partial run's files are
+   NAME.partial.csv, so their pictures are NAME.partial.png/.svg), titled
+   by the block that wrote it.  Errors are printed to stderr; returns the
+   number of files that could not be plotted. */
+int bs_plot_results(const bs_results *r);
+
+#endif
