@@ -299,6 +299,16 @@ static void spectrum(psd *d, const double *x, long length, long step, long count
         density[k] *= (k == 0 || 2 * k == d->nfft) ? scale : 2.0 * scale;
 }
 
+/* The label of element k: its driver's name (bs_input_label), for the
+   CSV column and the results alike, and as the signal_label slot. */
+static int signal_label(const bs_ctx *c, int k, char *buf, size_t size)
+{
+    if (k < 0 || k >= c->uw[0])
+        return -1;
+    bs_input_label(c, 0, k, buf, size);
+    return 0;
+}
+
 static void report_element(bs_ctx *c, const psd *d, const double *density, const char *label)
 {
     long bins = d->nfft / 2 + 1;
@@ -367,7 +377,7 @@ static int finish(bs_ctx *c)
     FILE *out = bs_file_stream(f);
     fputs("f_hz,omega_rad_s", out);
     for (int j = 0; j < d->width; j++) {
-        bs_input_label(c, 0, j, label, sizeof label);
+        signal_label(c, j, label, sizeof label);
         fprintf(out, ",%s", label);
     }
     fputc('\n', out);
@@ -394,7 +404,7 @@ static int finish(bs_ctx *c)
     if (bs_file_commit(c, f) < 0)
         return -1;
     for (int j = 0; j < d->width; j++) {
-        bs_input_label(c, 0, j, label, sizeof label);
+        signal_label(c, j, label, sizeof label);
         report_element(c, d, d->density + j * bins, label);
     }
     return 0;
@@ -410,4 +420,5 @@ const bs_block_type bs_psd_block = {
     .finish = finish,
     .release = release,
     .linear = 1,
+    .signal_label = signal_label,
 };

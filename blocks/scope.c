@@ -8,7 +8,9 @@
  * not fit is dropped.  finish() writes FILE (default "<block>.csv"): a
  * header "t,<label 1>,...,<label W>" and one row per sample in %.17g, which
  * reads back to the same doubles.  Labels are the drivers' names
- * (bs_input_label) unless the `labels` parameter gives one per signal.
+ * (bs_input_label) unless the `labels` parameter gives one per signal;
+ * one function, signal_label (also the block type's slot, which tools
+ * ask before a run), names the CSV columns and the results.
  *
  * Display units.  `scale` multiplies every recorded value (not t) before
  * anything else sees it, so the CSV and the summary agree: a bounce in
@@ -158,23 +160,27 @@ static void sample(bs_ctx *c)
     d->n_rows++;
 }
 
-/* Name of signal k (0-based over all elements of all ports), with the
-   unit in brackets when there is one. */
-static void signal_label(const bs_ctx *c, int k, char *buf, size_t size)
+/* The label rule, for the CSV header, the results and tools alike (the
+   signal_label slot): signal k (0-based over all elements of all ports)
+   is named by `labels`, else by its driver (bs_input_label), then " [unit]"
+   when there is a unit.  Reads only c->p and c->uw: valid after load. */
+static int signal_label(const bs_ctx *c, int k, char *buf, size_t size)
 {
     const bs_value *labels = &c->p[P_LABELS];
     const char *unit = c->p[P_UNIT].str;
-    if (labels->given) {
+    int port = 0, element = k;       /* k as (port, element of that port) */
+    while (port < c->n_in && element >= c->uw[port])
+        element -= c->uw[port++];
+    if (k < 0 || port == c->n_in)
+        return -1;
+    if (labels->given)               /* as many as the elements (widths()) */
         snprintf(buf, size, "%s", labels->strs[k]);
-    } else {
-        int port = 0;
-        while (k >= c->uw[port])
-            k -= c->uw[port++];
-        bs_input_label(c, port, k, buf, size);
-    }
+    else
+        bs_input_label(c, port, element, buf, size);
     size_t len = strlen(buf);
     if (unit && len < size)
         snprintf(buf + len, size - len, " [%s]", unit);
+    return 0;
 }
 
 /* The summary of column `col` of the recorded rows. */
@@ -250,4 +256,5 @@ const bs_block_type bs_scope_block = {
     .finish = finish,
     .release = release,
     .linear = 1,
+    .signal_label = signal_label,
 };

@@ -32,6 +32,8 @@
  *            write files, report results.
  *   release  free c->data.  Called whenever init succeeded.
  * Any slot may be NULL when the block has nothing to do in that phase.
+ * Outside the phases, signal_label names the signals a block reports
+ * results for, so that a tool can check a signal name before any run.
  *
  * Error convention: functions return 0 on success or -1 after calling
  * bs_setup_error / bs_block_error, which record file:line:column and a message.
@@ -187,6 +189,14 @@ typedef struct bs_block_type {
                                           y = amplitude sin(omega t + phase)
                                           (+ bias, ignored); returns 1, or 0
                                           when it is constant now           */
+    int (*signal_label)(const bs_ctx *c, int k, char *buf, size_t size);
+                                       /* the label of the k-th signal this
+                                          block reports results for (0-based):
+                                          the signal name its bs_report calls
+                                          use; returns 0, or -1 when k is past
+                                          the last.  Valid after load (no init
+                                          needed): it may read c->p, c->uw and
+                                          bs_input_label, not c->data        */
 } bs_block_type;
 
 /* The registry (blocks/registry.c): NULL-terminated. */

@@ -46,6 +46,22 @@ const bs_error *bs_model_warning(const bs_model *m, int i);
 void bs_model_print_schedule(const bs_model *m, FILE *f);
 int bs_model_state_count(const bs_model *m);
 
+/* The model's blocks and parameters, for tools that check their arguments
+   before a run.  Strings are owned by the model. */
+int bs_model_block_count(const bs_model *m);
+const char *bs_model_block_name(const bs_model *m, int i);  /* file order */
+/* The type name of the block named `block`, or NULL if there is none. */
+const char *bs_model_block_type(const bs_model *m, const char *block);
+/* The label of the k-th signal (0-based) that `block` reports results
+   for -- the signal name under which a run's bs_results hold them, e.g.
+   "x", "k[2]", "pos [mm]" -- into buf.  Returns 0, or -1 when k is past
+   the last, there is no such block or it reports no signals.  Needs no
+   run. */
+int bs_model_signal_label(const bs_model *m, const char *block, int k, char *buf,
+                          size_t size);
+int bs_model_parameter_count(const bs_model *m);
+const char *bs_model_parameter_name(const bs_model *m, int i); /* file order */
+
 typedef struct {
     double stop_time;            /* NAN: as in the model                      */
     const char *out_dir;         /* where sinks write; created if missing      */
@@ -54,6 +70,10 @@ typedef struct {
 } bs_run_options;
 
 bs_run_options bs_run_defaults(void);
+
+/* Create a directory and its parents, as a run does for out_dir (so a
+   tool can fail early on one it cannot make).  0, or -1 with errno set. */
+int bs_mkdir_p(const char *path);
 
 /* Run the model.  *results receives what the sinks reported, also on
    failure (partial).  Returns 0, BS_E_SOLVER, BS_E_INTERRUPTED, BS_E_IO... */

@@ -214,6 +214,43 @@ int bs_block_find(const bs_model *m, const char *name)
     return -1;
 }
 
+/* ---- Blocks and parameters, for tools (blocksim.h) ----------------------- */
+
+int bs_model_block_count(const bs_model *m)
+{
+    return m->n_blocks;
+}
+
+const char *bs_model_block_name(const bs_model *m, int i)
+{
+    return m->blocks[i].name;
+}
+
+const char *bs_model_block_type(const bs_model *m, const char *block)
+{
+    int i = bs_block_find(m, block);
+    return i < 0 ? NULL : m->blocks[i].type->name;
+}
+
+/* The block's own signal_label slot: its contexts are laid out at load. */
+int bs_model_signal_label(const bs_model *m, const char *block, int k, char *buf, size_t size)
+{
+    int i = bs_block_find(m, block);
+    if (i < 0 || !m->blocks[i].type->signal_label || size == 0)
+        return -1;
+    return m->blocks[i].type->signal_label(&m->blocks[i].ctx, k, buf, size) == 0 ? 0 : -1;
+}
+
+int bs_model_parameter_count(const bs_model *m)
+{
+    return (int)bs_vars_count(m->vars);
+}
+
+const char *bs_model_parameter_name(const bs_model *m, int i)
+{
+    return bs_vars_name(m->vars, (size_t)i);
+}
+
 /* Port name for messages and labels: its declared name or its number. */
 const char *bs_block_port_name(const bs_block *b, int output, int port, char *buf, size_t size)
 {

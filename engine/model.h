@@ -112,6 +112,5 @@ int bs_results_add(bs_results *r, const char *block, const char *type,
 int bs_results_add_file(bs_results *r, const char *block, const char *path);
 void bs_results_set_status(bs_results *r, int partial, double t_end,
                            const bs_solver_stats *st);
-int bs_mkdir_p(const char *path);
 
 #endif

@@ -320,7 +320,7 @@ void test_sweep_bad_arguments(void)
         {"--param c=1 --tie k=2*cx --metric amplitude:position", "--tie k=2*cx: unknown name 'cx'"},
         {"--param c=1 --metric amplitude:positon",
          "the model has no block 'positon' (did you mean 'position'?)"},
-        {"--param c=1 --metric amplitude:x", "block 'x' is an integrator, not a scope"},
+        {"--param c=1 --metric amplitude:x", "block 'x' (integrator) reports no signals"},
         {"--param c=1 --metric amplitude:both", "scope 'both' has 2 signals (x, v): name one"},
         {"--param c=1 --metric amplitude:both.q",
          "scope 'both' has no signal 'q' (its signals: x, v)"},

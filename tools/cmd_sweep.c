@@ -1,6 +1,7 @@
 /*
  * cmd_sweep.c -- `blocksim sweep`: run a model over a grid of parameter
- * values, in parallel, and tabulate metrics of its scopes' signals.
+ * values, in parallel, and tabulate metrics of the signals its blocks
+ * report (a scope's, say).
  *
  *   blocksim sweep MODEL --param NAME=VALUES... [--tie NAME=EXPR]...
  *                  --metric KIND:BLOCK[.SIGNAL]... [-p NAME=VALUE]...
@@ -10,11 +11,12 @@
  *
  * How it works.  The arguments are checked whole before anything runs:
  * the model is loaded once (with the fixed -p overrides) and every swept
- * or tied name must be one of its parameters, every metric a signal of
- * one of its scopes, every tie expression must evaluate.  The variants
- * are the Cartesian product of the --param value lists, the first --param
- * varying slowest; variant i (0-based) runs only if i % N == K - 1 under
- * --shard K/N.  Each variant is one child process (fork): it loads the
+ * or tied name must be one of its parameters, every metric a signal that
+ * one of its blocks reports (bs_model_signal_label: the block type's own
+ * label rule, so the sweep knows no block type), every tie expression
+ * must evaluate.  The variants are the Cartesian product of the --param
+ * value lists, the first --param varying slowest; variant i (0-based)
+ * runs only if i % N == K - 1 under --shard K/N.  Each variant is one child process (fork): it loads the
  * model with -p NAME=<value> for every swept and tied parameter (ties
  * evaluated with bs_expr_eval over the variant's values), runs it into
  * its own output directory, and sends its metrics back through a pipe as
@@ -28,7 +30,8 @@
  * Values: a list "1000,3000,6000", a range "1000:500:6000" (start:step:
  * stop, stop included when it is within 1e-9 steps of a multiple of the
  * step, and then exactly), or "linspace(1000,6000,11)".  Each number may
- * be an expression ("2*pi").  Metric kinds, from the scope's results:
+ * be an expression ("2*pi").  Metric kinds, from the block's results
+ * (a scope reports them all; a variant whose block does not fails):
  * amplitude (steady, (max - min)/2 over the steady window), peak
  * (max(|min|, |max|) over the run), rms (steady window), final, min, max.
  *
@@ -39,7 +42,7 @@
  *              can tell a missing shard)
  *   NAME...    each swept parameter, in --param order, then each tied one
  *   METRIC...  each metric, keyed "KIND:BLOCK" or "KIND:BLOCK.SIGNAL" as
- *              written, then " [UNIT]" when the scope gives its signal a
+ *              written, then " [UNIT]" when the block gives its signal a
  *              unit, e.g. "amplitude:fig11_bounce [mm]"; empty if failed
  *   status     "complete", or "failed: <message>"
  * Numbers are %.17g (they read back to the same doubles); a field with a
@@ -89,14 +92,12 @@
 #include <unistd.h>
 
 #include "cli.h"
-#include "expr.h"
-#include "model.h"    /* the blocks of a loaded model: checking --metric */
+#include "expr.h"     /* tie expressions over a variant's values */
 #include "sweep_table.h"
 
 #define MAX_PARAMS BS_SWEEP_MAX_PARAMS   /* swept + tied                  */
 #define MAX_METRICS BS_SWEEP_MAX_METRICS
 #define MAX_VARIANTS 1000000
-#define MAX_SIGNALS 256        /* per scope                                  */
 #define NAME_SIZE BS_SWEEP_NAME_SIZE
 #define MESSAGE_SIZE BS_SWEEP_MESSAGE_SIZE
 
@@ -111,7 +112,7 @@ static const char sweep_usage[] =
     "                       1000:500:6000 (start:step:stop) or linspace(1000,6000,11);\n"
     "                       several --param sweep their Cartesian product\n"
     "  --tie NAME=EXPR      set a parameter from the swept ones in each variant (c2=c1)\n"
-    "  --metric KIND:BLOCK[.SIGNAL]  a number per variant from a scope's signal;\n"
+    "  --metric KIND:BLOCK[.SIGNAL]  a number per variant from a block's signal;\n"
     "                       KIND: amplitude, peak, rms, final, min, max\n"
     "  -p NAME=VALUE        a fixed override for every variant\n"
     "  --stop-time T        simulate each variant to T\n"
@@ -144,8 +145,9 @@ typedef struct {
 
 typedef struct {
     int kind;                  /* K_*                                        */
-    char block[NAME_SIZE];     /* the scope                                  */
-    char signal[NAME_SIZE];    /* the signal's label, as the scope reports it */
+    char block[NAME_SIZE];     /* the block that reports the signal         */
+    char type[NAME_SIZE];      /* its type name, for messages                */
+    char signal[NAME_SIZE];    /* the signal's label, as the block reports it */
     char key[3 * NAME_SIZE];   /* the table's column name                    */
 } metric;
 
@@ -438,46 +440,6 @@ static int parse_args(int argc, char **argv, sweep_args *a)
 
 /* ---- Checking the arguments against the model ------------------------------- */
 
-static int param_index(const bs_block *b, const char *name)
-{
-    for (int i = 0; b->type->params && b->type->params[i].name; i++)
-        if (strcmp(b->type->params[i].name, name) == 0)
-            return i;
-    return -1;
-}
-
-/* The labels a scope reports its signals under, by the rule of scope.c's
-   signal_label(): its `labels` parameter, else the drivers' names
-   (bs_input_label); then " [UNIT]" when it has a `unit`.  The engine has
-   no public way to ask before a run; test_sweep_signal_labels checks this
-   copy against the header of the CSV a run writes. */
-static int scope_labels(const bs_block *b, char (*labels)[NAME_SIZE], int max)
-{
-    int li = param_index(b, "labels"), ui = param_index(b, "unit"), n = 0;
-    const bs_value *given = li >= 0 && b->params[li].given ? &b->params[li] : NULL;
-    const char *unit = ui >= 0 ? b->params[ui].str : NULL;
-    for (int port = 0; port < b->n_in; port++) {
-        for (int k = 0; k < b->in_width[port] && n < max; k++, n++) {
-            if (given && n < given->n)
-                snprintf(labels[n], NAME_SIZE, "%s", given->strs[n]);
-            else
-                bs_input_label(&b->ctx, port, k, labels[n], NAME_SIZE);
-            size_t len = strlen(labels[n]);
-            if (unit)
-                snprintf(labels[n] + len, NAME_SIZE - len, " [%s]", unit);
-        }
-    }
-    return n;
-}
-
-static void list_labels(char (*labels)[NAME_SIZE], int n, char *buf, size_t size)
-{
-    size_t used = 0;
-    buf[0] = 0;
-    for (int i = 0; i < n && used < size; i++)
-        used += (size_t)snprintf(buf + used, size - used, "%s%s", i ? ", " : "", labels[i]);
-}
-
 /* The unit of a label "name [unit]", or NULL. */
 static const char *label_unit(const char *label, size_t *name_len)
 {
@@ -489,68 +451,76 @@ static const char *label_unit(const char *label, size_t *name_len)
     return open + 2;
 }
 
-/* Resolve m against the model: its block must be a scope and its signal
-   one of the scope's (the only one when none is named). */
+/* Resolve m against the model: its block must report signals (the block
+   type's signal_label, through bs_model_signal_label) and its signal be
+   one of them (the only one when none is named), written with or without
+   the block's " [unit]". */
 static int check_metric(const bs_model *model, metric *m)
 {
-    int bi = bs_block_find(model, m->block);
-    if (bi < 0) {
-        const char *names[4096];
-        int n = 0;
-        for (int i = 0; i < model->n_blocks && n < 4096; i++)
-            names[n++] = model->blocks[i].name;
-        const char *near = bs_closest_name(m->block, names, (size_t)n);
-        return bs_cli_usage_error("sweep: --metric %s: the model has no block '%s'%s%s%s",
-                                  m->key, m->block, near ? " (did you mean '" : "",
-                                  near ? near : "", near ? "'?)" : "");
+    const char *type = bs_model_block_type(model, m->block);
+    if (!type) {
+        int n = bs_model_block_count(model);
+        const char **names = malloc(((size_t)n + 1) * sizeof *names);
+        for (int i = 0; names && i < n; i++)
+            names[i] = bs_model_block_name(model, i);
+        const char *near = names ? bs_closest_name(m->block, names, (size_t)n) : NULL;
+        int rc = bs_cli_usage_error("sweep: --metric %s: the model has no block '%s'%s%s%s",
+                                    m->key, m->block, near ? " (did you mean '" : "",
+                                    near ? near : "", near ? "'?)" : "");
+        free(names);
+        return rc;
     }
-    const bs_block *b = &model->blocks[bi];
-    if (strcmp(b->type->name, "scope") != 0)
-        return bs_cli_usage_error("sweep: --metric %s: block '%s' is a%s %s, not a scope "
-                                  "(metrics are of scope signals)", m->key, m->block,
-                                  strchr("aeiou", b->type->name[0]) ? "n" : "", b->type->name);
-    static char labels[MAX_SIGNALS][NAME_SIZE];
-    char list[2048];
-    int n = scope_labels(b, labels, MAX_SIGNALS), found = -1, unit_written = 0;
-    list_labels(labels, n, list, sizeof list);
-    for (int i = 0; i < n && m->signal[0]; i++) {
+    snprintf(m->type, sizeof m->type, "%s", type);
+    char label[NAME_SIZE], list[2048];
+    int n = 0, found = -1, unit_written = 0;
+    size_t used = 0;
+    list[0] = 0;
+    for (; bs_model_signal_label(model, m->block, n, label, sizeof label) == 0; n++) {
+        if (used < sizeof list)
+            used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", n ? ", " : "",
+                                     label);
         size_t name_len = 0;
-        const char *unit = label_unit(labels[i], &name_len);
-        if (strcmp(labels[i], m->signal) == 0)
-            found = i, unit_written = 1;
-        else if (unit && strlen(m->signal) == name_len &&
-                 strncmp(labels[i], m->signal, name_len) == 0)
-            found = i;
+        const char *unit = label_unit(label, &name_len);
+        if (!m->signal[0] || found >= 0)
+            continue;
+        if (strcmp(label, m->signal) == 0)
+            found = n, unit_written = 1;
+        else if (unit && strlen(m->signal) == name_len && strncmp(label, m->signal, name_len) == 0)
+            found = n;
     }
+    if (n == 0)
+        return bs_cli_usage_error("sweep: --metric %s: block '%s' (%s) reports no signals",
+                                  m->key, m->block, type);
     if (!m->signal[0] && n != 1)
-        return bs_cli_usage_error("sweep: --metric %s: scope '%s' has %d signals (%s): name "
-                                  "one, as %s.<signal>", m->key, m->block, n, list, m->key);
+        return bs_cli_usage_error("sweep: --metric %s: %s '%s' has %d signals (%s): name "
+                                  "one, as %s.<signal>", m->key, type, m->block, n, list, m->key);
     if (!m->signal[0])
         found = 0;
     if (found < 0)
-        return bs_cli_usage_error("sweep: --metric %s: scope '%s' has no signal '%s' (its "
-                                  "signals: %s)", m->key, m->block, m->signal, list);
+        return bs_cli_usage_error("sweep: --metric %s: %s '%s' has no signal '%s' (its "
+                                  "signals: %s)", m->key, type, m->block, m->signal, list);
+    bs_model_signal_label(model, m->block, found, label, sizeof label);
     size_t name_len;
-    const char *unit = label_unit(labels[found], &name_len);
+    const char *unit = label_unit(label, &name_len);
     if (unit && !unit_written) {       /* unit is "mm]": the label's tail */
         size_t len = strlen(m->key);
         snprintf(m->key + len, sizeof m->key - len, " [%s", unit);
     }
-    if (snprintf(m->signal, sizeof m->signal, "%s", labels[found]) >= (int)sizeof m->signal)
+    if (snprintf(m->signal, sizeof m->signal, "%s", label) >= (int)sizeof m->signal)
         return bs_cli_usage_error("sweep: --metric %s: signal name too long", m->key);
     return 0;
 }
 
 static int check_name(const bs_model *model, const char *option, const char *name)
 {
-    double v;
-    if (bs_vars_get(model->vars, name, &v) == 0)
-        return 0;
-    size_t n = bs_vars_count(model->vars);
-    const char **names = malloc((n + 1) * sizeof *names);
-    for (size_t i = 0; names && i < n; i++)
-        names[i] = bs_vars_name(model->vars, i);
-    const char *near = names ? bs_closest_name(name, names, n) : NULL;
+    int n = bs_model_parameter_count(model);
+    for (int i = 0; i < n; i++)
+        if (strcmp(bs_model_parameter_name(model, i), name) == 0)
+            return 0;
+    const char **names = malloc(((size_t)n + 1) * sizeof *names);
+    for (int i = 0; names && i < n; i++)
+        names[i] = bs_model_parameter_name(model, i);
+    const char *near = names ? bs_closest_name(name, names, (size_t)n) : NULL;
     int rc = bs_cli_usage_error("sweep: %s %s: the model has no parameter '%s'%s%s%s", option,
                                 name, name, near ? " (did you mean '" : "", near ? near : "",
                                 near ? "'?)" : "");
@@ -694,9 +664,9 @@ static void run_variant(const sweep_args *a, int index, const char *dir, report 
         int ok;
         out->metrics[m] = metric_value(r, &a->metrics[m], &ok);
         if (!ok) {
-            snprintf(out->message, sizeof out->message, "scope '%.200s' reported no %s for "
-                     "'%.200s'", a->metrics[m].block, kind_names[a->metrics[m].kind],
-                     a->metrics[m].signal);
+            snprintf(out->message, sizeof out->message, "%.40s '%.200s' reported no %s for "
+                     "'%.200s'", a->metrics[m].type, a->metrics[m].block,
+                     kind_names[a->metrics[m].kind], a->metrics[m].signal);
             rc = -1;
         }
     }
