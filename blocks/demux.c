@@ -18,14 +18,6 @@ static const bs_param_spec params[] = {
     {NULL}
 };
 
-#define MAX_OUTPUTS 32
-static const char *const output_names[MAX_OUTPUTS] = {
-    "out1", "out2", "out3", "out4", "out5", "out6", "out7", "out8",
-    "out9", "out10", "out11", "out12", "out13", "out14", "out15", "out16",
-    "out17", "out18", "out19", "out20", "out21", "out22", "out23", "out24",
-    "out25", "out26", "out27", "out28", "out29", "out30", "out31", "out32",
-};
-
 static int whole(double v, int most)
 {
     return v >= 1 && v <= most && v == floor(v);
@@ -37,9 +29,6 @@ static int setup(bs_setup *s)
     const bs_value *piece = bs_setup_param(s, P_WIDTHS);
     int n;
     if (piece->n > 0) {
-        if (piece->n > MAX_OUTPUTS)
-            return bs_setup_error(s, piece, "widths gives %d outputs; at most %d are supported",
-                                  piece->n, MAX_OUTPUTS);
         for (int j = 0; j < piece->n; j++)
             if (!whole(piece->v[j], 1 << 20))
                 return bs_setup_error(s, piece, "widths[%d] is %g: each width must be "
@@ -49,15 +38,13 @@ static int setup(bs_setup *s)
                                   outputs->num, piece->n);
         n = piece->n;
     } else {
-        if (!whole(outputs->num, MAX_OUTPUTS))
-            return bs_setup_error(s, outputs, "outputs must be a whole number from 1 to %d, "
-                                  "not %g", MAX_OUTPUTS, outputs->num);
+        if (!whole(outputs->num, 1 << 20))
+            return bs_setup_error(s, outputs, "outputs must be a positive whole number, "
+                                  "not %g", outputs->num);
         n = (int)outputs->num;
     }
     if (bs_setup_ports(s, 1, n) < 0)
         return -1;
-    for (int j = 0; j < n; j++)
-        bs_setup_output_name(s, j, output_names[j]);
     return 0;
 }
 

@@ -16,31 +16,20 @@ static const bs_param_spec params[] = {
     {NULL}
 };
 
-#define MAX_INPUTS 32
-static const char *const input_names[MAX_INPUTS] = {
-    "in1", "in2", "in3", "in4", "in5", "in6", "in7", "in8",
-    "in9", "in10", "in11", "in12", "in13", "in14", "in15", "in16",
-    "in17", "in18", "in19", "in20", "in21", "in22", "in23", "in24",
-    "in25", "in26", "in27", "in28", "in29", "in30", "in31", "in32",
-};
-
 static int setup(bs_setup *s)
 {
     const bs_value *inputs = bs_setup_param(s, P_INPUTS);
     double n = inputs->num;
-    if (!(n >= 1 && n <= MAX_INPUTS) || n != floor(n))
-        return bs_setup_error(s, inputs, "inputs must be a whole number from 1 to %d, not %g",
-                              MAX_INPUTS, n);
+    if (!(n >= 1 && n <= 1e6) || n != floor(n))
+        return bs_setup_error(s, inputs, "inputs must be a positive whole number, not %g", n);
     if (bs_setup_ports(s, (int)n, 1) < 0)
         return -1;
-    for (int i = 0; i < (int)n; i++)
-        bs_setup_input_name(s, i, input_names[i]);
     return 0;
 }
 
 static int widths(bs_setup *s)
 {
-    int n = (int)bs_setup_param(s, P_INPUTS)->num, total = 0;
+    int n = bs_setup_input_count(s), total = 0;
     for (int i = 0; i < n; i++) {
         int w = bs_input_width(s, i);
         if (w == 0)

@@ -19,14 +19,6 @@ static const bs_param_spec params[] = {
     {NULL}
 };
 
-#define MAX_INPUTS 32
-static const char *const input_names[MAX_INPUTS] = {
-    "in1", "in2", "in3", "in4", "in5", "in6", "in7", "in8",
-    "in9", "in10", "in11", "in12", "in13", "in14", "in15", "in16",
-    "in17", "in18", "in19", "in20", "in21", "in22", "in23", "in24",
-    "in25", "in26", "in27", "in28", "in29", "in30", "in31", "in32",
-};
-
 static int setup(bs_setup *s)
 {
     const bs_value *ops = bs_setup_param(s, P_OPS);
@@ -36,35 +28,14 @@ static int setup(bs_setup *s)
             return bs_setup_error(s, ops, "ops: '%c' is not '*' or '/'", *p);
     if (n == 0)
         return bs_setup_error(s, ops, "ops is empty: the product needs an input");
-    if (n > MAX_INPUTS)
-        return bs_setup_error(s, ops, "ops gives %d inputs; at most %d are supported",
-                              n, MAX_INPUTS);
     if (bs_setup_ports(s, n, 1) < 0)
         return -1;
-    for (int i = 0; i < n; i++)
-        bs_setup_input_name(s, i, input_names[i]);
     return 0;
 }
 
 static int widths(bs_setup *s)
 {
-    int n = 0, wide = 0;
-    for (const char *p = bs_setup_param(s, P_OPS)->str; *p; p++)
-        n++;
-    for (int i = 0; i < n; i++)
-        if (bs_input_width(s, i) > wide)
-            wide = bs_input_width(s, i);
-    if (wide > 0)
-        bs_set_output_width(s, 0, wide);
-    if (!bs_setup_is_final(s))
-        return 0;
-    for (int i = 0; i < n; i++) {
-        int w = bs_input_width(s, i);
-        if (w != 1 && w != wide)
-            return bs_setup_error(s, NULL, "input %d is %d wide but the product is %d wide "
-                                  "(inputs must be 1 wide or all the same)", i + 1, w, wide);
-    }
-    return 0;
+    return bs_setup_elementwise(s);
 }
 
 static int init(bs_ctx *c)

@@ -45,15 +45,7 @@ static const bs_param_spec params[] = {
     {NULL}
 };
 
-#define MAX_INPUTS 32
 #define LABEL_SIZE 256
-static const char *const input_names[MAX_INPUTS] = {
-    "in1", "in2", "in3", "in4", "in5", "in6", "in7", "in8",
-    "in9", "in10", "in11", "in12", "in13", "in14", "in15", "in16",
-    "in17", "in18", "in19", "in20", "in21", "in22", "in23", "in24",
-    "in25", "in26", "in27", "in28", "in29", "in30", "in31", "in32",
-};
-
 typedef struct {
     double *rows;              /* n_rows x row_size: t, then every signal   */
     long capacity;             /* rows preallocated                         */
@@ -71,9 +63,8 @@ static int setup(bs_setup *s)
     const bs_value *scale = bs_setup_param(s, P_SCALE);
     const bs_value *unit = bs_setup_param(s, P_UNIT);
     double n = inputs->num;
-    if (!(n >= 1 && n <= MAX_INPUTS) || n != floor(n))
-        return bs_setup_error(s, inputs, "inputs must be a whole number from 1 to %d, not %g",
-                              MAX_INPUTS, n);
+    if (!(n >= 1 && n <= 1e6) || n != floor(n))
+        return bs_setup_error(s, inputs, "inputs must be a positive whole number, not %g", n);
     for (int i = 0; i < labels->n; i++)
         if (labels->strs[i][0] == '\0' || strpbrk(labels->strs[i], ",\"\r\n"))
             return bs_setup_error(s, labels, "labels: \"%s\" cannot be a CSV column name "
@@ -88,8 +79,6 @@ static int setup(bs_setup *s)
                               "(empty, or has a comma, quote or newline)", unit->str);
     if (bs_setup_ports(s, (int)n, 0) < 0)
         return -1;
-    for (int i = 0; i < (int)n; i++)
-        bs_setup_input_name(s, i, input_names[i]);
     bs_setup_sample_period(s, 0);
     return 0;
 }
@@ -100,7 +89,7 @@ static int widths(bs_setup *s)
     if (!bs_setup_is_final(s) || !labels->given)
         return 0;
     int total = 0;
-    for (int i = 0; i < (int)bs_setup_param(s, P_INPUTS)->num; i++)
+    for (int i = 0; i < bs_setup_input_count(s); i++)
         total += bs_input_width(s, i);
     if (labels->n != total)
         return bs_setup_error(s, labels, "labels has %d name%s but the inputs carry %d "

@@ -94,10 +94,13 @@ typedef struct bs_setup bs_setup;  /* engine-owned; valid during setup/widths */
 const bs_value *bs_setup_param(const bs_setup *s, int index);
 const char *bs_setup_block_name(const bs_setup *s);
 
-/* setup phase */
+/* setup phase.  Ports are called in1..inN and out1..outN (a single port
+   also just "in" / "out") unless named; wires may use either, or the
+   1-based number. */
 int bs_setup_ports(bs_setup *s, int n_inputs, int n_outputs);
 void bs_setup_input_name(bs_setup *s, int port, const char *name);   /* static string */
 void bs_setup_output_name(bs_setup *s, int port, const char *name);  /* static string */
+int bs_setup_input_count(const bs_setup *s);
 void bs_setup_feedthrough(bs_setup *s, int port, int direct);        /* default 1 */
 void bs_setup_sample_period(bs_setup *s, double period);  /* 0: output grid; <0: none (default) */
 
@@ -107,6 +110,10 @@ int bs_input_width(const bs_setup *s, int port);          /* 0 = not known yet *
 int bs_output_width(const bs_setup *s, int port);
 void bs_set_output_width(bs_setup *s, int port, int width);
 void bs_setup_states(bs_setup *s, int n);                 /* final call only */
+/* The whole widths() of an elementwise block: output 0 is as wide as the
+   widest input; on the final call every input must be 1 wide (a scalar,
+   expanded) or that wide. */
+int bs_setup_elementwise(bs_setup *s);
 
 /* Record an error at a parameter's mark (at == NULL: the block's mark). */
 int bs_setup_error(bs_setup *s, const bs_value *at, const char *fmt, ...)

@@ -57,7 +57,7 @@ int bs_setup_ports(bs_setup *s, int n_inputs, int n_outputs)
         !b->driver || !b->out_offset || !b->u_ptr || !b->y_ptr)
         return bs_error_set(s->err, BS_E_NOMEM, s->m->path, 0, 0, "out of memory");
     for (int i = 0; i < n_inputs; i++) {
-        b->in_names[i] = n_inputs == 1 ? "in" : NULL;
+        b->in_names[i] = n_inputs == 1 ? "in" : NULL; /* NULL: "in<k>" */
         b->feedthrough[i] = 1;
         b->driver[i].block = -1;
     }
@@ -84,6 +84,27 @@ void bs_setup_feedthrough(bs_setup *s, int port, int direct)
 void bs_setup_sample_period(bs_setup *s, double period)
 {
     s->b->sample_period = period;
+}
+
+int bs_setup_input_count(const bs_setup *s)
+{
+    return s->b->n_in;
+}
+
+int bs_setup_elementwise(bs_setup *s)
+{
+    bs_block *b = s->b;
+    int wide = 0;
+    for (int i = 0; i < b->n_in; i++)
+        if (b->in_width[i] > wide)
+            wide = b->in_width[i];
+    bs_set_output_width(s, 0, wide);
+    for (int i = 0; s->final && i < b->n_in; i++)
+        if (b->in_width[i] != 1 && b->in_width[i] != wide)
+            return bs_setup_error(s, NULL, "input %d is %d wide but the output is %d wide "
+                                  "(inputs must be 1 wide or all the same width)", i + 1,
+                                  b->in_width[i], wide);
+    return 0;
 }
 
 int bs_setup_is_final(const bs_setup *s)
@@ -291,11 +312,15 @@ static int find_port(bs_model *m, const bs_block *b, int output, const char *wri
     char names[64][16];
     const char *list[64];
     int nl = n < 64 ? n : 64;
-    for (int i = 0; i < nl; i++) {
-        list[i] = bs_block_port_name(b, output, i, names[i], sizeof names[i]);
-        if (strcmp(list[i], written) == 0)
+    for (int i = 0; i < n; i++) { /* the declared name, or the generic in<k> */
+        char generic[16], pb[16];
+        snprintf(generic, sizeof generic, "%s%d", output ? "out" : "in", i + 1);
+        if (strcmp(written, generic) == 0 ||
+            strcmp(written, bs_block_port_name(b, output, i, pb, sizeof pb)) == 0)
             return i;
     }
+    for (int i = 0; i < nl; i++)
+        list[i] = bs_block_port_name(b, output, i, names[i], sizeof names[i]);
     char avail[400] = "";
     for (int i = 0; i < nl; i++) {
         size_t len = strlen(avail);

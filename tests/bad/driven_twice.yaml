@@ -1,4 +1,4 @@
-# expect: 13:9: input 'in1' of block 'sc' is driven twice (already by 'a', line 11)
+# expect: 13:9: input 'in' of block 'sc' is driven twice (already by 'a', line 11)
 blocks:
   a:
     type: constant
