@@ -68,12 +68,6 @@ static void output(bs_ctx *c)
     }
 }
 
-static void release(bs_ctx *c)
-{
-    free(c->data);
-    c->data = NULL;
-}
-
 const bs_block_type bs_product_block = {
     .name = "product",
     .summary = "multiply and divide inputs elementwise (ops \"*/\")",
@@ -82,5 +76,4 @@ const bs_block_type bs_product_block = {
     .widths = widths,
     .init = init,
     .output = output,
-    .release = release,
 };

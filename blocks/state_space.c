@@ -135,12 +135,6 @@ static void derivatives(bs_ctx *c)
     affine(c->dx, ss->n, c->p[P_A].v, c->x, ss->n, c->p[P_B].v, c->u[0], ss->m);
 }
 
-static void release(bs_ctx *c)
-{
-    free(c->data);
-    c->data = NULL;
-}
-
 const bs_block_type bs_state_space_block = {
     .name = "state_space",
     .summary = "linear state space: dx/dt = A x + B u, y = C x + D u",
@@ -150,6 +144,5 @@ const bs_block_type bs_state_space_block = {
     .init = init,
     .output = output,
     .derivatives = derivatives,
-    .release = release,
     .linear = 1,
 };

@@ -62,12 +62,6 @@ static void event(bs_ctx *c)
     *stepped = 1;   /* the only event is the step itself */
 }
 
-static void release(bs_ctx *c)
-{
-    free(c->data);
-    c->data = NULL;
-}
-
 const bs_block_type bs_step_block = {
     .name = "step",
     .summary = "step source: initial before `time`, final at and after",
@@ -78,6 +72,5 @@ const bs_block_type bs_step_block = {
     .output = output,
     .next_event = next_event,
     .event = event,
-    .release = release,
     .linear = 1,
 };

@@ -76,12 +76,6 @@ static void output(bs_ctx *c)
     }
 }
 
-static void release(bs_ctx *c)
-{
-    free(c->data);
-    c->data = NULL;
-}
-
 const bs_block_type bs_sum_block = {
     .name = "sum",
     .summary = "add and subtract inputs: y = (+/-) u1 (+/-) u2 ... (signs \"+-\")",
@@ -90,6 +84,5 @@ const bs_block_type bs_sum_block = {
     .widths = widths,
     .init = init,
     .output = output,
-    .release = release,
     .linear = 1,
 };

@@ -145,12 +145,6 @@ static void derivatives(bs_ctx *c)
     c->dx[n - 1] = top;
 }
 
-static void release(bs_ctx *c)
-{
-    free(c->data);
-    c->data = NULL;
-}
-
 const bs_block_type bs_transfer_function_block = {
     .name = "transfer_function",
     .summary = "scalar transfer function N(s)/D(s), controllable canonical form",
@@ -160,6 +154,5 @@ const bs_block_type bs_transfer_function_block = {
     .init = init,
     .output = output,
     .derivatives = derivatives,
-    .release = release,
     .linear = 1,
 };

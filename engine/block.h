@@ -30,7 +30,9 @@
  *            period), after outputs are computed: sinks record here.
  *   finish   once after the run, also after a failed or interrupted one:
  *            write files, report results.
- *   release  free c->data.  Called whenever init succeeded.
+ *   release  free what c->data holds.  Called whenever init succeeded.
+ *            When the slot is NULL the engine calls free(c->data), which
+ *            is all a block with one malloc'd record needs.
  * Any slot may be NULL when the block has nothing to do in that phase.
  * Outside the phases, signal_label names the signals a block reports
  * results for, so that a tool can check a signal name before any run.
@@ -188,7 +190,7 @@ typedef struct bs_block_type {
     void (*event)(bs_ctx *c);          /* at that time, before outputs       */
     void (*sample)(bs_ctx *c);         /* at sample hits, after outputs      */
     int (*finish)(bs_ctx *c);          /* files and results                  */
-    void (*release)(bs_ctx *c);        /* free c->data                       */
+    void (*release)(bs_ctx *c);        /* free c->data (NULL: free() it)     */
     int linear;                        /* 1: output and derivatives are affine
                                           in (x, u) for fixed t             */
     int (*phasor)(const bs_ctx *c, double *omega, double *amplitude, double *phase);

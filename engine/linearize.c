@@ -194,15 +194,10 @@ typedef struct {
 
 static void eval_free(bs_eval *w)
 {
-    for (int i = 0; w->m && i < w->m->n_blocks; i++) {
-        bs_block *b = &w->m->blocks[i];
-        if (b->inited && b->type->release)
-            b->type->release(&b->ctx);
-        b->inited = 0;
-        b->ctx.data = NULL;
-    }
-    if (w->m)
+    if (w->m) {
+        bs_blocks_release(w->m);
         w->m->run_error = NULL;
+    }
     free(w->order);
     free(w->input_at);
     free(w->stateful);
@@ -238,11 +233,6 @@ static void evaluate(bs_eval *w, const double *x, const double *u, double *f)
     memcpy(f, w->dx, (size_t)w->nx * sizeof *f);
     for (int o = 0; o < w->ny; o++)
         f[w->nx + o] = w->m->signals[w->signal[o]];
-}
-
-static int is_sink(const bs_block *b)
-{
-    return !b->type->output && !b->type->derivatives && b->nx == 0;
 }
 
 static int eval_prepare(bs_eval *w, bs_model *m, const bs_pick *in, int n_in,
@@ -294,18 +284,7 @@ static int eval_prepare(bs_eval *w, bs_model *m, const bs_pick *in, int n_in,
     /* initialise as a run would, so that blocks have their data and x0 */
     m->run_t1 = m->sim.t1;
     m->run_error = err;
-    for (int i = 0; i < m->n_blocks; i++) {
-        bs_block *b = &m->blocks[i];
-        b->ctx.x = w->x + b->x_offset;
-        b->ctx.dx = w->dx + b->x_offset;
-        b->ctx.t = w->t;
-        if (is_sink(b))
-            continue;
-        if (b->type->init && b->type->init(&b->ctx) != 0)
-            return err->code ? err->code : BS_E_MODEL;
-        b->inited = 1;
-    }
-    return 0;
+    return bs_blocks_init(m, w->x, w->dx, w->t, 0, err);
 }
 
 /* ---- Building the system ------------------------------------------------- */

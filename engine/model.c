@@ -282,6 +282,38 @@ const char *bs_block_port_name(const bs_block *b, int output, int port, char *bu
     return buf;
 }
 
+/* ---- Block lifetimes ------------------------------------------------------ */
+
+int bs_blocks_init(bs_model *m, double *x, double *dx, double t, int sinks_too, bs_error *err)
+{
+    for (int i = 0; i < m->n_blocks; i++) {
+        bs_block *b = &m->blocks[i];
+        b->ctx.x = x + b->x_offset;
+        b->ctx.dx = dx + b->x_offset;
+        b->ctx.t = t;
+        int sink = !b->type->output && !b->type->derivatives && b->nx == 0;
+        if (sink && !sinks_too)
+            continue;
+        if (b->type->init && b->type->init(&b->ctx) != 0)
+            return err->code ? err->code : BS_E_MODEL;
+        b->inited = 1;
+    }
+    return 0;
+}
+
+void bs_blocks_release(bs_model *m)
+{
+    for (int i = 0; i < m->n_blocks; i++) {
+        bs_block *b = &m->blocks[i];
+        if (b->inited && b->type->release)
+            b->type->release(&b->ctx);
+        else if (b->inited)
+            free(b->ctx.data); /* the default release: one malloc'd record */
+        b->inited = 0;
+        b->ctx.data = NULL;
+    }
+}
+
 /* ---- Wires --------------------------------------------------------------- */
 
 /* A port as written: a name, or a 1-based number; NULL means the only port. */

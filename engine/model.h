@@ -93,6 +93,14 @@ int bs_block_find(const bs_model *m, const char *name);
 const char *bs_block_port_name(const bs_block *b, int output, int port,
                                char *buf, size_t size);
 
+/* Block lifetimes around a run (sim.c) or an evaluation (linearize.c):
+   init every block whose states live in x (and derivatives in dx), at time
+   t -- all of them, or only those that compute something (no sinks) --
+   and release whatever init set up.  bs_blocks_release is safe after a
+   partial bs_blocks_init. */
+int bs_blocks_init(bs_model *m, double *x, double *dx, double t, int sinks_too, bs_error *err);
+void bs_blocks_release(bs_model *m);
+
 /* load_yaml.c */
 int bs_load_yaml(bs_model *m, const bs_override *ov, int n_ov, bs_error *err);
 

@@ -288,15 +288,8 @@ int bs_model_run(bs_model *m, const bs_run_options *opt, bs_results **results, b
     bs_solver *solver = NULL;
     double t_end = r.t0;
     int rc = run_prepare(&r, m, err);
-    for (int i = 0; rc == 0 && i < m->n_blocks; i++) {
-        bs_block *b = &m->blocks[i];
-        b->ctx.x = r.x + b->x_offset;
-        b->ctx.t = r.t0;
-        if (b->type->init && (rc = b->type->init(&b->ctx)) != 0)
-            rc = err->code ? err->code : BS_E_MODEL;
-        else
-            b->inited = 1;
-    }
+    if (rc == 0)
+        rc = bs_blocks_init(m, r.x, r.scratch_dx, r.t0, 1, err);
     if (rc == 0)
         rc = integrate(&r, opt, &t_end, &solver, err);
 
@@ -315,13 +308,7 @@ int bs_model_run(bs_model *m, const bs_run_options *opt, bs_results **results, b
         bs_solver_get_stats(solver, &st);
     st.t_reached = t_end;
     bs_results_set_status(*results, m->partial || rc != 0, t_end, &st);
-    for (int i = 0; i < m->n_blocks; i++) {
-        bs_block *b = &m->blocks[i];
-        if (b->inited && b->type->release)
-            b->type->release(&b->ctx);
-        b->inited = 0;
-        b->ctx.data = NULL;
-    }
+    bs_blocks_release(m);
     bs_solver_free(solver);
     run_free(&r);
     m->run_error = NULL;
