@@ -325,7 +325,7 @@ static int load_blocks(bs_model *m, yaml_document_t *d, yaml_node_t *n, bs_error
         return bs_yaml_error(m, n, err, "blocks: expected a mapping of name: {type: ..., ...}");
     int count = (int)(n->data.mapping.pairs.top - n->data.mapping.pairs.start);
     m->blocks = calloc((size_t)count + 1, sizeof *m->blocks);
-    if (!m->blocks)
+    if (!m->blocks || bs_block_index(m, count))
         return bs_error_set(err, BS_E_NOMEM, m->path, 0, 0, "out of memory");
     for (yaml_node_pair_t *p = n->data.mapping.pairs.start; p < n->data.mapping.pairs.top; p++) {
         yaml_node_t *kn = bs_yaml_node(d, p->key), *vn = bs_yaml_node(d, p->value);
@@ -362,6 +362,7 @@ static int load_blocks(bs_model *m, yaml_document_t *d, yaml_node_t *n, bs_error
         b->name = strdup(name);
         if (!b->name)
             return bs_error_set(err, BS_E_NOMEM, m->path, 0, 0, "out of memory");
+        bs_block_index_add(m, m->n_blocks - 1);
         b->type = bt;
         b->mark = bs_yaml_mark(kn);
         b->model = m;

@@ -185,6 +185,7 @@ void bs_model_free(bs_model *m)
     for (int i = 0; i < m->n_blocks; i++)
         block_free(&m->blocks[i]);
     free(m->blocks);
+    free(m->name_slots);
     for (int i = 0; i < m->n_wires; i++) {
         free(m->wires[i].from_port);
         free(m->wires[i].to_port);
@@ -227,11 +228,50 @@ int bs_model_state_count(const bs_model *m)
     return m->nx;
 }
 
+/* Block names are looked up once per block and per wire end while loading:
+   a small open-addressing hash index keeps that linear in the model's size
+   (a 1000-mass chain has 8000 blocks). */
+static unsigned name_hash(const char *s)
+{
+    unsigned h = 2166136261u; /* FNV-1a */
+    for (; *s; s++)
+        h = (h ^ (unsigned char)*s) * 16777619u;
+    return h;
+}
+
+int bs_block_index(bs_model *m, int capacity)
+{
+    int cap = 16;
+    while (cap < 2 * capacity)
+        cap *= 2;
+    free(m->name_slots);
+    m->name_slots = calloc((size_t)cap, sizeof *m->name_slots);
+    m->name_cap = m->name_slots ? cap : 0;
+    return m->name_slots ? 0 : -1;
+}
+
+void bs_block_index_add(bs_model *m, int i)
+{
+    if (!m->name_cap)
+        return;
+    unsigned k = name_hash(m->blocks[i].name) & (unsigned)(m->name_cap - 1);
+    while (m->name_slots[k])
+        k = (k + 1) & (unsigned)(m->name_cap - 1);
+    m->name_slots[k] = i + 1;
+}
+
 int bs_block_find(const bs_model *m, const char *name)
 {
-    for (int i = 0; i < m->n_blocks; i++)
-        if (strcmp(m->blocks[i].name, name) == 0)
-            return i;
+    if (!m->name_cap) {
+        for (int i = 0; i < m->n_blocks; i++)
+            if (strcmp(m->blocks[i].name, name) == 0)
+                return i;
+        return -1;
+    }
+    unsigned k = name_hash(name) & (unsigned)(m->name_cap - 1);
+    for (; m->name_slots[k]; k = (k + 1) & (unsigned)(m->name_cap - 1))
+        if (strcmp(m->blocks[m->name_slots[k] - 1].name, name) == 0)
+            return m->name_slots[k] - 1;
     return -1;
 }
 

@@ -68,6 +68,8 @@ struct bs_model {
     bs_sim_config sim;         /* the simulation section                     */
     bs_block *blocks;          /* all blocks, in file order                  */
     int n_blocks;
+    int *name_slots;           /* hash index of block names: index + 1, 0 free */
+    int name_cap;              /* its size, a power of two (0: no index)      */
     bs_wire *wires;            /* as written                                 */
     int n_wires;
     int *order;                /* schedule: block indices                    */
@@ -89,7 +91,9 @@ bs_model *bs_model_alloc(const char *path);
 int bs_model_add_warning(bs_model *m, const bs_mark *at, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 int bs_model_build(bs_model *m, bs_error *err);      /* ports, wires, widths */
-int bs_block_find(const bs_model *m, const char *name);
+int bs_block_find(const bs_model *m, const char *name);     /* index or -1 */
+int bs_block_index(bs_model *m, int capacity);    /* room for this many names */
+void bs_block_index_add(bs_model *m, int i);      /* blocks[i].name, once set */
 const char *bs_block_port_name(const bs_block *b, int output, int port,
                                char *buf, size_t size);
 

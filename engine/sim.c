@@ -9,8 +9,13 @@
  * kept as t0 + k*period so that nothing drifts) and the source events (a
  * step's switching time).  At an event the solver stops exactly there,
  * the blocks switch, and the integrator restarts: a discontinuity is never
- * smeared over a step.  Everything the per-step path touches is laid out
- * before the run; it allocates nothing and looks up no names.
+ * smeared over a step.  At a major time only the blocks a due sink needs
+ * are evaluated: each clock has its "cone", the blocks upstream of its
+ * samplers along direct-feedthrough inputs, in schedule order.
+ *
+ * Everything the per-step path touches is laid out before the run as flat
+ * arrays of {function, context} calls; it allocates nothing and looks up
+ * no names.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -21,15 +26,24 @@
 #include "solver.h"
 
 typedef struct {
+    void (*fn)(bs_ctx *c);    /* a block's output() or derivatives()         */
+    bs_ctx *ctx;              /* its context                                 */
+} bs_call;
+
+typedef struct {
     double period;            /* seconds between hits                        */
     long k;                   /* index of the next hit                       */
     double next;              /* t0 + k * period                             */
+    bs_call *cone;            /* outputs its samplers need, schedule order   */
+    int n_cone;
 } bs_clock;
 
 typedef struct {
     bs_model *m;
-    bs_block **out;           /* blocks with output(), in schedule order     */
+    bs_call *out;             /* every output(), in schedule order           */
     int n_out;
+    bs_call *deriv;           /* every derivatives()                         */
+    int n_deriv;
     bs_block **stateful;      /* blocks with states                          */
     int n_stateful;
     bs_block **eventful;      /* blocks with next_event()                    */
@@ -62,12 +76,11 @@ static void bind(bs_run *r, const double *x, double *dx)
     r->bound_dx = dx;
 }
 
-static void outputs(bs_run *r, double t)
+static void call_all(const bs_call *calls, int n, double t)
 {
-    for (int i = 0; i < r->n_out; i++) {
-        bs_block *b = r->out[i];
-        b->ctx.t = t;
-        b->type->output(&b->ctx);
+    for (int i = 0; i < n; i++) {
+        calls[i].ctx->t = t;
+        calls[i].fn(calls[i].ctx);
     }
 }
 
@@ -75,13 +88,8 @@ static int rhs(double t, const double *x, double *dx, void *user)
 {
     bs_run *r = user;
     bind(r, x, dx);
-    outputs(r, t);
-    for (int i = 0; i < r->n_stateful; i++) {
-        bs_block *b = r->stateful[i];
-        b->ctx.t = t;
-        if (b->type->derivatives)
-            b->type->derivatives(&b->ctx);
-    }
+    call_all(r->out, r->n_out, t);
+    call_all(r->deriv, r->n_deriv, t);
     return 0;
 }
 
@@ -93,10 +101,45 @@ static int clock_for(bs_run *r, double period)
         if (fabs(r->clocks[i].period - period) <= 1e-12 * period)
             return i;
     bs_clock *c = &r->clocks[r->n_clocks];
+    memset(c, 0, sizeof *c);
     c->period = period;
-    c->k = 0;
     c->next = r->t0;
     return r->n_clocks++;
+}
+
+/* The cone of a clock: every block whose output its samplers read, found
+   by walking back from them along direct-feedthrough inputs (a block
+   without feedthrough needs only its state), kept in schedule order. */
+static int build_cone(bs_run *r, int clock, char *mark, int *stack)
+{
+    bs_model *m = r->m;
+    memset(mark, 0, (size_t)m->n_blocks);
+    int top = 0;
+    for (int i = 0; i < r->n_samplers; i++) {
+        if (r->sampler_clock[i] != clock)
+            continue;
+        const bs_block *b = r->samplers[i];
+        for (int p = 0; p < b->n_in; p++)
+            stack[top++] = b->driver[p].block;
+        while (top > 0) {
+            int k = stack[--top];
+            if (mark[k])
+                continue;
+            mark[k] = 1;
+            const bs_block *d = &m->blocks[k];
+            for (int p = 0; p < d->n_in; p++)
+                if (d->feedthrough[p] && !mark[d->driver[p].block])
+                    stack[top++] = d->driver[p].block;
+        }
+    }
+    bs_clock *c = &r->clocks[clock];
+    c->cone = malloc(((size_t)r->n_out + 1) * sizeof *c->cone);
+    if (!c->cone)
+        return -1;
+    for (int i = 0; i < r->n_out; i++)
+        if (mark[r->out[i].ctx->block - m->blocks])
+            c->cone[c->n_cone++] = r->out[i];
+    return 0;
 }
 
 static int run_prepare(bs_run *r, bs_model *m, bs_error *err)
@@ -104,6 +147,7 @@ static int run_prepare(bs_run *r, bs_model *m, bs_error *err)
     size_t n = (size_t)m->n_blocks + 1;
     r->m = m;
     r->out = malloc(n * sizeof *r->out);
+    r->deriv = malloc(n * sizeof *r->deriv);
     r->stateful = malloc(n * sizeof *r->stateful);
     r->eventful = malloc(n * sizeof *r->eventful);
     r->event_next = malloc(n * sizeof *r->event_next);
@@ -112,14 +156,16 @@ static int run_prepare(bs_run *r, bs_model *m, bs_error *err)
     r->clocks = malloc((n + 1) * sizeof *r->clocks);
     r->x = calloc((size_t)m->nx + 1, sizeof *r->x);
     r->scratch_dx = calloc((size_t)m->nx + 1, sizeof *r->scratch_dx);
-    if (!r->out || !r->stateful || !r->eventful || !r->event_next || !r->samplers ||
+    if (!r->out || !r->deriv || !r->stateful || !r->eventful || !r->event_next || !r->samplers ||
         !r->sampler_clock || !r->clocks || !r->x || !r->scratch_dx)
         return bs_error_set(err, BS_E_NOMEM, m->path, 0, 0, "out of memory");
     clock_for(r, m->sim.dt); /* clock 0: the output grid */
     for (int k = 0; k < m->n_blocks; k++) {
         bs_block *b = &m->blocks[m->order[k]];
         if (b->type->output)
-            r->out[r->n_out++] = b;
+            r->out[r->n_out++] = (bs_call){b->type->output, &b->ctx};
+        if (b->type->derivatives && b->nx > 0)
+            r->deriv[r->n_deriv++] = (bs_call){b->type->derivatives, &b->ctx};
         if (b->nx > 0)
             r->stateful[r->n_stateful++] = b;
         if (b->type->next_event)
@@ -130,13 +176,25 @@ static int run_prepare(bs_run *r, bs_model *m, bs_error *err)
             r->samplers[r->n_samplers++] = b;
         }
     }
+    char *mark = malloc(n);
+    int *stack = malloc((n + (size_t)m->n_wires + 1) * sizeof *stack);
+    int rc = mark && stack ? 0 : -1;
+    for (int c = 0; rc == 0 && c < r->n_clocks; c++)
+        rc = build_cone(r, c, mark, stack);
+    free(mark);
+    free(stack);
+    if (rc)
+        return bs_error_set(err, BS_E_NOMEM, m->path, 0, 0, "out of memory");
     bind(r, r->x, r->scratch_dx);
     return 0;
 }
 
 static void run_free(bs_run *r)
 {
+    for (int c = 0; r->clocks && c < r->n_clocks; c++)
+        free(r->clocks[c].cone);
     free(r->out);
+    free(r->deriv);
     free(r->stateful);
     free(r->eventful);
     free(r->event_next);
@@ -205,11 +263,12 @@ static int integrate(bs_run *r, const bs_run_options *opt, double *t_end, bs_sol
     int rc = 0;
     for (;;) {
         bind(r, x, r->scratch_dx);
-        outputs(r, t);
         for (int c = 0; c < r->n_clocks; c++) {
             bs_clock *ck = &r->clocks[c];
             if (ck->next > t + eps)
                 continue;
+            /* blocks in two due cones run twice: harmless, outputs are pure */
+            call_all(ck->cone, ck->n_cone, t);
             for (int i = 0; i < r->n_samplers; i++)
                 if (r->sampler_clock[i] == c) {
                     r->samplers[i]->ctx.t = t;
