@@ -571,3 +571,33 @@ void test_analysis_cli_output(void)
     CHECK(strstr(json, "\"fig8_x\": {\"amplitude\": 0.0001185296332") != NULL);
     CHECK(strstr(json, "\"fig11_theta\": {\"amplitude\": 0.002196470325") != NULL);
 }
+
+/* --at-state linearizes x' = u - x^2 + sin 2t, y = x^2 about x = 3 instead
+   of x(0) = 2: A = -2x = -6, C = 2x = 6 (exact derivatives of the model). */
+void test_analysis_operating_point(void)
+{
+    CHECK(bs_test_cli("linearize tests/models/analysis_nonlinear.yaml --input u --output sq "
+                      "--at-state x=3 --json", "oppoint") == 0);
+    char path[1024];
+    snprintf(path, sizeof path, "%s/oppoint.out", bs_test_tmpdir);
+    FILE *f = fopen(path, "r");
+    char buf[4096] = "";
+    CHECK(f && fgets(buf, sizeof buf, f));
+    if (f)
+        fclose(f);
+    double a = NAN, c = NAN, op = NAN;
+    const char *p = strstr(buf, "\"A\": [[");
+    if (p)
+        a = strtod(p + 7, NULL);
+    p = strstr(buf, "\"C\": [[");
+    if (p)
+        c = strtod(p + 7, NULL);
+    p = strstr(buf, "\"operating_point\": [");
+    if (p)
+        op = strtod(p + 20, NULL);
+    CHECK_CLOSE(op, 3, 0, 0);
+    CHECK_CLOSE(a, -6, 1e-6, 0); /* central differences of a quadratic: exact but rounding */
+    CHECK_CLOSE(c, 6, 1e-6, 0);
+    CHECK(bs_test_cli("linearize tests/models/analysis_nonlinear.yaml --input u --output sq "
+                      "--at-state q=3", "oppoint_bad") == 2);
+}

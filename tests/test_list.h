@@ -81,6 +81,7 @@ X(test_sweep_signal_labels)
 X(test_sweep_bad_arguments)
 
 /* analysis: test_analysis.c */
+X(test_analysis_operating_point)
 X(test_analysis_linearize)
 X(test_analysis_keep_states)
 X(test_analysis_modes)

@@ -20,7 +20,8 @@ enum {                         /* the options, as bits of a command's mask    */
     O_INPUT = 1 << 0, O_OUTPUT = 1 << 1, O_STATES = 1 << 2, O_PARAM = 1 << 3,
     O_JSON = 1 << 4, O_NORMALIZE = 1 << 5, O_SHAPE = 1 << 6, O_IC = 1 << 7,
     O_MODE = 1 << 8, O_DECOMPOSE = 1 << 9, O_SCALE = 1 << 10, O_FROM = 1 << 11,
-    O_TO = 1 << 12, O_POINTS = 1 << 13, O_AT = 1 << 14, O_CSV = 1 << 15, O_STEADY = 1 << 16
+    O_TO = 1 << 12, O_POINTS = 1 << 13, O_AT = 1 << 14, O_CSV = 1 << 15, O_STEADY = 1 << 16,
+    O_OPPOINT = 1 << 17
 };
 
 typedef struct {
@@ -35,6 +36,9 @@ typedef struct {
     const char *ic_param[ANALYSIS_MAX_LIST]; /* --ic-overrides PARAM=STATE   */
     const char *ic_state[ANALYSIS_MAX_LIST];
     int n_ic;
+    const char *op_state[ANALYSIS_MAX_LIST]; /* --at-state STATE=VALUE       */
+    double op_value[ANALYSIS_MAX_LIST];
+    int n_op;
     bs_override ov[BS_CLI_MAX_OVERRIDES];    /* -p                           */
     int n_ov;
     const char *normalize, *scale, *csv;     /* --normalize, --scale, --csv  */

@@ -13,7 +13,7 @@
  * each also takes -p NAME=VALUE... and --json.
  *
  * How it works.  Every command loads the model (with -p), linearizes it
- * at its initial state (bs_model_linearize), keeps the --states blocks'
+ * at its initial state, or the --at-state one (bs_model_linearize), keeps the --states blocks'
  * states if asked (an error if they are not a system of their own), and
  * prints.  tf and freqresp treat all their inputs as one signal U that
  * enters source i as s^k_i U ("fig11_y1dot*s": the road rate is s times
@@ -121,6 +121,8 @@ static const option_spec options[] = {
     {"--at", O_AT, "W", "one frequency (rad/s)"},
     {"--csv", O_CSV, "FILE", "also write the sweep as CSV"},
     {"--steady", O_STEADY, NULL, "steady response to the model's own sine sources"},
+    {"--at-state", O_OPPOINT, "STATE=VALUE,...", "linearize here instead of at the initial "
+     "state (the other states keep theirs)"},
     {NULL, 0, NULL, NULL}
 };
 
@@ -131,13 +133,13 @@ typedef struct {
 } command_spec;
 
 static const command_spec commands[] = {
-    [C_LINEARIZE] = {"linearize", O_INPUT | O_OUTPUT | O_STATES | O_PARAM | O_JSON, 0,
+    [C_LINEARIZE] = {"linearize", O_INPUT | O_OUTPUT | O_STATES | O_PARAM | O_OPPOINT | O_JSON, 0,
                      "A, B, C, D of the diagram around its initial state"},
-    [C_MODES] = {"modes", O_STATES | O_PARAM | O_JSON | O_NORMALIZE | O_SHAPE | O_IC | O_MODE |
+    [C_MODES] = {"modes", O_STATES | O_PARAM | O_OPPOINT | O_JSON | O_NORMALIZE | O_SHAPE | O_IC | O_MODE |
                  O_DECOMPOSE, 0, "roots, natural frequencies, damping ratios, mode shapes"},
-    [C_TF] = {"tf", O_INPUT | O_OUTPUT | O_STATES | O_PARAM | O_JSON | O_SCALE,
+    [C_TF] = {"tf", O_INPUT | O_OUTPUT | O_STATES | O_PARAM | O_OPPOINT | O_JSON | O_SCALE,
               O_INPUT | O_OUTPUT, "transfer function coefficients from U to each output"},
-    [C_FREQRESP] = {"freqresp", O_INPUT | O_OUTPUT | O_STATES | O_PARAM | O_JSON | O_FROM |
+    [C_FREQRESP] = {"freqresp", O_INPUT | O_OUTPUT | O_STATES | O_PARAM | O_OPPOINT | O_JSON | O_FROM |
                     O_TO | O_POINTS | O_AT | O_CSV | O_STEADY, O_OUTPUT,
                     "frequency response, or --steady: the response to the model's sines"},
 };
@@ -198,6 +200,20 @@ static int parse_value(analysis_args *a, const option_spec *o, char *v)
         if (x < 1 || x != floor(x) || x > 1e6)
             return bs_cli_usage_error("%s %s: expected a whole number from 1", o->name, v);
         *(o->flag == O_MODE ? &a->mode : &a->points) = (int)x;
+        return 0;
+    case O_OPPOINT:
+        for (char *item = strtok(v, ","); item; item = strtok(NULL, ",")) {
+            char *eq = strchr(item, '=');
+            if (!eq || eq == item || !eq[1])
+                return bs_cli_usage_error("--at-state %s: expected STATE=VALUE", item);
+            if (a->n_op == ANALYSIS_MAX_LIST)
+                return bs_cli_usage_error("--at-state: at most %d", ANALYSIS_MAX_LIST);
+            *eq = 0;
+            a->op_state[a->n_op] = item;
+            if (number("--at-state", eq + 1, &a->op_value[a->n_op]))
+                return 2;
+            a->n_op++;
+        }
         return 0;
     case O_IC:
         for (char *item = strtok(v, ","); item; item = strtok(NULL, ",")) {
@@ -298,6 +314,28 @@ int analysis_build(const analysis_args *a, const bs_override *ov, int n_ov,
     if (!*m)
         return 2;
     int rc = bs_model_linearize(*m, inputs, n_inputs, a->outputs, a->n_outputs, NULL, l, &err);
+    if (rc == 0 && a->n_op) { /* again, about the operating point asked for */
+        int n = bs_linear_state_count(*l);
+        double *x = malloc(((size_t)n + 1) * sizeof *x);
+        if (!x)
+            return bs_error_set(&err, BS_E_NOMEM, "", 0, 0, "out of memory"), analysis_fail(&err);
+        memcpy(x, bs_linear_operating_point(*l), (size_t)n * sizeof *x);
+        for (int i = 0; i < a->n_op; i++) {
+            int k = bs_linear_state_index(*l, a->op_state[i]);
+            if (k < 0) {
+                free(x);
+                fprintf(stderr, "blocksim: --at-state %s: the model has no state '%s' "
+                        "(states are named after their blocks, e.g. 'x' or 'tf[2]')\n",
+                        a->op_state[i], a->op_state[i]);
+                return 2;
+            }
+            x[k] = a->op_value[i];
+        }
+        bs_linear_free(*l);
+        *l = NULL;
+        rc = bs_model_linearize(*m, inputs, n_inputs, a->outputs, a->n_outputs, x, l, &err);
+        free(x);
+    }
     if (rc == 0 && a->n_states)
         rc = bs_linear_keep_states(*l, a->states, a->n_states, &err);
     if (rc)
