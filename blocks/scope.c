@@ -46,6 +46,10 @@ static const bs_param_spec params[] = {
 };
 
 #define LABEL_SIZE 256
+/* A run that would record more than this is a mistake (a stop time of
+   years at a millisecond grid): say so instead of exhausting memory. */
+#define SCOPE_MAX_BYTES (2.0 * (1 << 30))
+
 typedef struct {
     double *rows;              /* n_rows x row_size: t, then every signal   */
     long capacity;             /* rows preallocated                         */
@@ -118,6 +122,11 @@ static int init(bs_ctx *c)
     for (int i = 0; i < c->n_in; i++)
         d->row_size += c->uw[i];
     d->capacity = bs_run_max_samples(c);
+    double bytes = (double)d->capacity * d->row_size * sizeof *d->rows;
+    if (bytes > SCOPE_MAX_BYTES)
+        return bs_block_error(c, "would record %ld rows of %d values (%.1f GiB): raise "
+                              "simulation.output_interval or shorten the run", d->capacity,
+                              d->row_size, bytes / (1 << 30));
     if (d->capacity > 0) {
         d->rows = malloc((size_t)d->capacity * (size_t)d->row_size * sizeof *d->rows);
         if (!d->rows) {

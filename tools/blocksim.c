@@ -332,7 +332,8 @@ static int cmd_run(const options *o)
         if (o->json) {
             print_json(stdout, o->model, m, r, rc, &err);
         } else {
-            print_summary(stdout, o->model, r, rc);
+            if (rc != BS_E_MODEL) /* a model error at init: nothing ran */
+                print_summary(stdout, o->model, r, rc);
             if (o->stats)
                 print_stats(stdout, bs_results_stats(r));
         }

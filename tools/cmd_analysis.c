@@ -13,8 +13,8 @@
  * each also takes -p NAME=VALUE... and --json.
  *
  * How it works.  Every command loads the model (with -p), linearizes it
- * at its initial state, or the --at-state one (bs_model_linearize), keeps the --states blocks'
- * states if asked (an error if they are not a system of their own), and
+ * at its initial state or the --at-state one (bs_model_linearize), keeps
+ * the --states blocks' states if asked (an error if they are not a system of their own), and
  * prints.  tf and freqresp treat all their inputs as one signal U that
  * enters source i as s^k_i U ("fig11_y1dot*s": the road rate is s times
  * the road height), so G = sum_i s^k_i G_i; they also drop the states the
