@@ -31,6 +31,7 @@ engine_inc = include_directories('engine')
 engine_src = files(
   'engine/error.c',
   'engine/expr.c',
+  'engine/expr_parse.c',
   'engine/names.c',
   'engine/model.c',
   'engine/load_yaml.c',
