@@ -29,14 +29,15 @@ static int setup(bs_setup *s)
 
 static int widths(bs_setup *s)
 {
-    int n = bs_setup_input_count(s), total = 0;
+    int n = bs_setup_input_count(s);
+    long total = 0;     /* the engine caps widths, so a long cannot overflow */
     for (int i = 0; i < n; i++) {
         int w = bs_input_width(s, i);
         if (w == 0)
             return 0;   /* not known yet: wait */
         total += w;
     }
-    bs_set_output_width(s, 0, total);
+    bs_set_output_width(s, 0, total > BS_MAX_WIDTH ? BS_MAX_WIDTH + 1 : (int)total);
     return 0;
 }
 

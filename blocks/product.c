@@ -23,9 +23,14 @@ static int setup(bs_setup *s)
 {
     const bs_value *ops = bs_setup_param(s, P_OPS);
     int n = 0;
-    for (const char *p = ops->str; *p; p++, n++)
-        if (*p != '*' && *p != '/')
-            return bs_setup_error(s, ops, "ops: '%c' is not '*' or '/'", *p);
+    for (const char *p = ops->str; *p; p++, n++) {
+        if (*p == '*' || *p == '/')
+            continue;
+        unsigned char byte = (unsigned char)*p;   /* not %c: keep messages UTF-8 */
+        if (byte >= ' ' && byte <= '~')
+            return bs_setup_error(s, ops, "ops: '%c' is not '*' or '/'", byte);
+        return bs_setup_error(s, ops, "ops: byte 0x%02x is not '*' or '/'", byte);
+    }
     if (n == 0)
         return bs_setup_error(s, ops, "ops is empty: the product needs an input");
     if (bs_setup_ports(s, n, 1) < 0)

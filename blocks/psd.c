@@ -209,6 +209,11 @@ static int init(bs_ctx *c)
                               "from %g to %g): it can only zero-pad", nfft, length, start, stop);
     if (nfft > INT_MAX)
         return bs_block_error(c, "a transform of %ld samples is too long", nfft);
+    double bytes = (double)capacity * c->uw[0] * sizeof(double);
+    if (bytes > 2.0 * (1 << 30)) /* as the scope: a mistake, not a recording */
+        return bs_block_error(c, "would hold %ld samples of %d signals (%.1f GiB): lower "
+                              "sample_rate or shorten the record", capacity, c->uw[0],
+                              bytes / (1 << 30));
 
     psd *d = calloc(1, sizeof *d);
     if (!d)

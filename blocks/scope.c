@@ -111,8 +111,25 @@ static void release(bs_ctx *c)
     c->data = NULL;
 }
 
+static int signal_label(const bs_ctx *c, int k, char *buf, size_t size);
+
+/* Each signal's label names a CSV column and a result: two alike would
+   make both ambiguous (the same driver on two ports, or labels: [x, x]). */
+static int check_labels_unique(bs_ctx *c)
+{
+    char a[LABEL_SIZE], b[LABEL_SIZE];
+    for (int i = 0; signal_label(c, i, a, sizeof a) == 0; i++)
+        for (int j = i + 1; signal_label(c, j, b, sizeof b) == 0; j++)
+            if (strcmp(a, b) == 0)
+                return bs_block_error(c, "signals %d and %d are both called '%s': give the "
+                                      "scope labels", i + 1, j + 1, a);
+    return 0;
+}
+
 static int init(bs_ctx *c)
 {
+    if (check_labels_unique(c))
+        return -1;
     scope *d = calloc(1, sizeof *d);
     if (!d)
         return bs_block_error(c, "out of memory");

@@ -30,10 +30,11 @@ typedef struct {
     int direct;        /* 1: D has a nonzero element                        */
 } ss_data;
 
-/* A flat B of n > 1 elements is the column n x 1 (a single input). */
+/* A flat B of n > 1 elements is the column n x 1 (a single input); one
+   written as a list of rows ([[0, 1]]) means what it says. */
 static int b_is_column(const bs_value *a, const bs_value *b)
 {
-    return a->rows > 1 && b->rows == 1 && b->cols == a->rows;
+    return a->rows > 1 && !b->nested && b->rows == 1 && b->cols == a->rows;
 }
 
 /* The input width m: B's columns, or 1 for a flat B taken as a column. */

@@ -26,8 +26,12 @@ static int setup(bs_setup *s)
     for (const char *p = signs->str; *p; p++) {
         if (*p == '|')
             continue;
-        if (*p != '+' && *p != '-')
-            return bs_setup_error(s, signs, "signs: '%c' is not '+', '-' or '|'", *p);
+        if (*p != '+' && *p != '-') {
+            unsigned char byte = (unsigned char)*p;   /* not %c: keep messages UTF-8 */
+            if (byte >= ' ' && byte <= '~')
+                return bs_setup_error(s, signs, "signs: '%c' is not '+', '-' or '|'", byte);
+            return bs_setup_error(s, signs, "signs: byte 0x%02x is not '+', '-' or '|'", byte);
+        }
         n++;
     }
     if (n == 0)

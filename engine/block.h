@@ -30,7 +30,9 @@
  *            period), after outputs are computed: sinks record here.
  *   finish   once after the run, also after a failed or interrupted one:
  *            write files, report results.
- *   release  free what c->data holds.  Called whenever init succeeded.
+ *   release  free what c->data holds.  Called whenever init was called,
+ *            also when it failed: it must cope with what init had set up
+ *            (c->data NULL or partly filled).
  *            When the slot is NULL the engine calls free(c->data), which
  *            is all a block with one malloc'd record needs.
  * Any slot may be NULL when the block has nothing to do in that phase.
@@ -78,6 +80,7 @@ typedef struct {
     int n;                    /* number of elements (strings: n_strs)       */
     int rows, cols;           /* shape: number 1x1, vector n x 1,
                                  matrix rows x cols, poly 1 x n             */
+    int nested;               /* matrix written as a list of rows           */
     const double *v;          /* elements, row-major; poly: coefficients,
                                  highest power first -- as written for a
                                  list (leading zeros kept), trimmed for an
@@ -110,6 +113,8 @@ void bs_setup_sample_period(bs_setup *s, double period);  /* 0: output grid; <0:
 int bs_setup_is_final(const bs_setup *s);
 int bs_input_width(const bs_setup *s, int port);          /* 0 = not known yet */
 int bs_output_width(const bs_setup *s, int port);
+/* Widths above BS_MAX_WIDTH are an error (reported by the engine). */
+#define BS_MAX_WIDTH (1 << 24)
 void bs_set_output_width(bs_setup *s, int port, int width);
 void bs_setup_states(bs_setup *s, int n);                 /* final call only */
 /* The whole widths() of an elementwise block: output 0 is as wide as the

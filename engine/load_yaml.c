@@ -129,6 +129,17 @@ int bs_yaml_eval_poly(bs_model *m, yaml_document_t *d, int node, double **coef, 
 
 /* ---- Sections ------------------------------------------------------------ */
 
+/* `parameters:` with nothing after it is YAML's null: an empty section. */
+static yaml_node_t *section(yaml_document_t *d, yaml_node_t *root, const char *key)
+{
+    yaml_node_t *n = bs_yaml_node(d, bs_yaml_lookup(d, root, key));
+    const char *s = bs_yaml_scalar(n);
+    if (s && n->data.scalar.style == YAML_PLAIN_SCALAR_STYLE &&
+        (!*s || strcmp(s, "~") == 0 || strcmp(s, "null") == 0))
+        return NULL;
+    return n;
+}
+
 static int valid_name(const char *s)
 {
     if (!(isalpha((unsigned char)*s) || *s == '_'))
@@ -296,12 +307,16 @@ static int load_simulation(bs_model *m, yaml_document_t *d, yaml_node_t *n, bs_e
                                  "simulation: method must be 'bdf' or 'adams'");
     }
     /* range checks, at the offending key */
+    double span = c->t1 - c->t0, points = isnan(c->dt) ? 1000 : span / c->dt;
     struct { const char *key; int ok; const char *why; } checks[] = {
         {"stop", c->t1 > c->t0, "stop must be after start"},
+        {"stop", isfinite(span), "stop - start must be a finite time"},
         {"rtol", c->rtol > 0 && c->rtol < 1, "rtol must be in (0, 1)"},
         {"atol", c->atol > 0, "atol must be positive"},
         {"max_step", c->max_step >= 0, "max_step must be >= 0 (0: unlimited)"},
         {"output_interval", isnan(c->dt) || c->dt > 0, "output_interval must be positive"},
+        {"output_interval", isnan(c->dt) || points <= BS_MAX_SAMPLES,
+         "output_interval is so small that the run would have more than 1e12 output points"},
         {"steady_fraction", c->steady_fraction > 0 && c->steady_fraction <= 1,
          "steady_fraction must be in (0, 1]"},
     };
@@ -489,14 +504,13 @@ static int load_document(bs_model *m, yaml_document_t *d, const bs_override *ov,
         return bs_yaml_error(m, root, err, "expected a mapping with 'blocks' and 'connections'");
     if (bs_yaml_check_keys(m, d, root, top_keys, "model", err))
         return BS_E_MODEL;
-    if (load_parameters(m, d, bs_yaml_node(d, bs_yaml_lookup(d, root, "parameters")), ov, n_ov,
-                        err))
+    if (load_parameters(m, d, section(d, root, "parameters"), ov, n_ov, err))
         return BS_E_MODEL;
-    if (load_simulation(m, d, bs_yaml_node(d, bs_yaml_lookup(d, root, "simulation")), err))
+    if (load_simulation(m, d, section(d, root, "simulation"), err))
         return BS_E_MODEL;
     if (load_blocks(m, d, bs_yaml_node(d, bs_yaml_lookup(d, root, "blocks")), err))
         return BS_E_MODEL;
-    return load_connections(m, d, bs_yaml_node(d, bs_yaml_lookup(d, root, "connections")), err);
+    return load_connections(m, d, section(d, root, "connections"), err);
 }
 
 int bs_load_yaml(bs_model *m, const bs_override *ov, int n_ov, bs_error *err)
@@ -520,6 +534,19 @@ int bs_load_yaml(bs_model *m, const bs_override *ov, int n_ov, bs_error *err)
     } else {
         rc = load_document(m, &doc, ov, n_ov, err);
         yaml_document_delete(&doc);
+        /* one model per file: a second document would be silently ignored */
+        yaml_document_t next;
+        if (rc == 0 && yaml_parser_load(&parser, &next)) {
+            yaml_node_t *root = yaml_document_get_root_node(&next);
+            if (root)
+                rc = bs_yaml_error(m, root, err, "a model file holds one YAML document; "
+                                   "this is a second one");
+            yaml_document_delete(&next);
+        } else if (rc == 0) {
+            const yaml_mark_t *mk = &parser.problem_mark;
+            rc = bs_error_set(err, BS_E_MODEL, m->path, (int)mk->line + 1, (int)mk->column + 1,
+                              "YAML syntax error: %s", parser.problem ? parser.problem : "?");
+        }
     }
     yaml_parser_delete(&parser);
     fclose(f);

@@ -23,6 +23,7 @@ struct bs_setup {
     bs_block *b;          /* the block whose slot is running                  */
     int final;            /* final widths pass                                */
     int changed;          /* an output width changed in this pass             */
+    int too_wide;         /* a block asked for a width above BS_MAX_WIDTH     */
     bs_error *err;        /* where bs_setup_error writes                      */
 };
 
@@ -124,6 +125,10 @@ int bs_output_width(const bs_setup *s, int port)
 
 void bs_set_output_width(bs_setup *s, int port, int width)
 {
+    if (width > BS_MAX_WIDTH) {
+        s->too_wide = 1;
+        width = BS_MAX_WIDTH;
+    }
     if (width > 0 && s->b->out_width[port] != width) {
         s->b->out_width[port] = width;
         s->changed = 1;
@@ -334,9 +339,9 @@ int bs_blocks_init(bs_model *m, double *x, double *dx, double t, int sinks_too, 
         int sink = !b->type->output && !b->type->derivatives && b->nx == 0;
         if (sink && !sinks_too)
             continue;
+        b->inited = 1; /* release is owed even if init fails half way */
         if (b->type->init && b->type->init(&b->ctx) != 0)
             return err->code ? err->code : BS_E_MODEL;
-        b->inited = 1;
     }
     return 0;
 }
@@ -461,6 +466,8 @@ static int widths_pass(bs_model *m, int final, int *changed, bs_error *err)
         s.b = b;
         if (b->type->widths && b->type->widths(&s))
             return BS_E_MODEL;
+        if (s.too_wide)
+            return bs_setup_error(&s, NULL, "a signal wider than %d values", BS_MAX_WIDTH);
     }
     *changed = s.changed;
     return 0;
@@ -482,8 +489,8 @@ static int infer_widths(bs_model *m, bs_error *err)
             if (b->in_width[p] <= 0)
                 return bs_error_set(err, BS_E_MODEL, m->path, b->mark.line, b->mark.column,
                                     "cannot infer the width of input '%s' of block '%s': "
-                                    "nothing upstream fixes it (give an integrator an x0 "
-                                    "of the right length)",
+                                    "nothing upstream fixes it (a block with states, "
+                                    "given an initial state of the right length, does)",
                                     bs_block_port_name(b, 0, p, pb, sizeof pb), b->name);
         }
     }
@@ -517,6 +524,13 @@ static int layout(bs_model *m, bs_error *err)
     int ns = 0, nx = 0;
     for (int i = 0; i < m->n_blocks; i++) {
         bs_block *b = &m->blocks[i];
+        long room = (long)BS_MAX_WIDTH * 16 - ns - nx;
+        for (int p = 0; p < b->n_out; p++)
+            room -= b->out_width[p];
+        if (room < b->nx)
+            return bs_error_set(err, BS_E_MODEL, m->path, b->mark.line, b->mark.column,
+                                "the diagram holds more than %d signal values and states",
+                                BS_MAX_WIDTH * 16);
         for (int p = 0; p < b->n_out; p++) {
             b->out_offset[p] = ns;
             ns += b->out_width[p];

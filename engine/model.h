@@ -46,7 +46,7 @@ struct bs_block {
     int nx, x_offset;          /* continuous states and their offset         */
     double sample_period;      /* <0 none, 0 output grid, >0 own period      */
     int connected;             /* any wire touches it                        */
-    int inited;                /* init succeeded: release is owed            */
+    int inited;                /* init was called: release is owed           */
     bs_ctx ctx;                /* what the block sees at run time            */
     const double **u_ptr;      /* storage behind ctx.u / ctx.y               */
     double **y_ptr;
@@ -85,6 +85,10 @@ struct bs_model {
     int partial;               /* the run did not complete                   */
     bs_error *run_error;       /* where block errors go during a run        */
 };
+
+/* No clock may tick more often than this in one run (a guard against an
+   output interval of 1e-300 and the like). */
+#define BS_MAX_SAMPLES 1e12
 
 /* model.c */
 bs_model *bs_model_alloc(const char *path);

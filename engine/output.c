@@ -186,18 +186,36 @@ void bs_input_label(const bs_ctx *c, int port, int k, char *buf, size_t size)
         snprintf(buf + n, size - (size_t)n, "[%d]", k + 1);
 }
 
-int bs_block_error(bs_ctx *c, const char *fmt, ...)
+/* Record a block's error with a code: model mistakes (BS_E_MODEL) point at
+   the block; file trouble (BS_E_IO) is a failed run, not a bad model. */
+static int block_fail(bs_ctx *c, int code, const char *fmt, va_list ap)
 {
     const bs_block *b = c->block;
     char msg[900];
-    va_list ap;
-    va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
     bs_error *err = b->model->run_error;
     if (err && !err->code)
-        bs_error_set(err, BS_E_MODEL, b->model->path, b->mark.line, b->mark.column,
+        bs_error_set(err, code, b->model->path, b->mark.line, b->mark.column,
                      "block '%s' (%s): %s", b->name, b->type->name, msg);
+    return -1;
+}
+
+int bs_block_error(bs_ctx *c, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    block_fail(c, BS_E_MODEL, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+static int io_error(bs_ctx *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static int io_error(bs_ctx *c, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    block_fail(c, BS_E_IO, fmt, ap);
+    va_end(ap);
     return -1;
 }
 
@@ -230,9 +248,9 @@ struct bs_file {
 int bs_mkdir_p(const char *path)
 {
     char buf[4096];
-    if (snprintf(buf, sizeof buf, "%s", path) >= (int)sizeof buf)
+    if (!path[0] || snprintf(buf, sizeof buf, "%s", path) >= (int)sizeof buf)
         return -1;
-    for (char *p = buf + 1; *p; p++) {
+    for (char *p = buf + 1; *p; p++) { /* buf[0] is set: "/a" makes no "" */
         if (*p != '/')
             continue;
         *p = 0;
@@ -255,6 +273,8 @@ static char *join(const char *dir, const char *name)
     return s;
 }
 
+static char *partial_name(const char *name);
+
 bs_file *bs_file_open(bs_ctx *c, const char *name)
 {
     const bs_model *m = c->block->model;
@@ -262,9 +282,22 @@ bs_file *bs_file_open(bs_ctx *c, const char *name)
         bs_block_error(c, "output file name '%s' must be a plain file name", name);
         return NULL;
     }
+    /* two sinks writing one file would silently keep only the last */
+    for (int i = 0; m->results && i < m->results->n_files; i++) {
+        const char *path = m->results->files[i].path, *slash = strrchr(path, '/');
+        const char *base = slash ? slash + 1 : path;
+        char *pname = partial_name(name);
+        int same = strcmp(base, name) == 0 || (pname && strcmp(base, pname) == 0);
+        free(pname);
+        if (same) {
+            bs_block_error(c, "output file '%s' is already written by block '%s': give one "
+                           "of them another file name", name, m->results->files[i].block);
+            return NULL;
+        }
+    }
     bs_file *f = calloc(1, sizeof *f);
     if (!f) {
-        bs_block_error(c, "out of memory");
+        io_error(c, "out of memory");
         return NULL;
     }
     f->name = strdup(name);
@@ -277,7 +310,7 @@ bs_file *bs_file_open(bs_ctx *c, const char *name)
     if (fd >= 0)
         fchmod(fd, 0644); /* mkstemp makes 0600; these are ordinary results */
     if (fd < 0 || !(f->f = fdopen(fd, "w"))) {
-        bs_block_error(c, "cannot create a file in '%s': %s", m->out_dir, strerror(errno));
+        io_error(c, "cannot create a file in '%s': %s", m->out_dir, strerror(errno));
         if (fd >= 0) {
             close(fd);
             unlink(f->tmp);
@@ -313,20 +346,20 @@ int bs_file_commit(bs_ctx *c, bs_file *f)
     int rc = 0;
     int write_failed = ferror(f->f);
     if (fclose(f->f) != 0 || write_failed) {
-        rc = bs_block_error(c, "writing '%s' failed: %s", f->name, strerror(errno));
+        rc = io_error(c, "writing '%s' failed: %s", f->name, strerror(errno));
         unlink(f->tmp);
         goto done;
     }
     char *pname = partial_name(f->name);
     char *full = join(m->out_dir, f->name), *pfull = pname ? join(m->out_dir, pname) : NULL;
     if (!pname || !full || !pfull) {
-        rc = bs_block_error(c, "out of memory");
+        rc = io_error(c, "out of memory");
         unlink(f->tmp);
     } else {
         const char *final = m->partial ? pfull : full;
         unlink(m->partial ? full : pfull); /* no stale file of the other kind */
         if (rename(f->tmp, final) != 0) {
-            rc = bs_block_error(c, "cannot rename into '%s': %s", final, strerror(errno));
+            rc = io_error(c, "cannot rename into '%s': %s", final, strerror(errno));
             unlink(f->tmp);
         } else if (m->results) {
             bs_results_add_file(m->results, c->block->name, final);

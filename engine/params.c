@@ -57,6 +57,7 @@ static int parse_numbers(bs_model *m, yaml_document_t *d, int node, const bs_par
                                      "not a list of lists");
             rows = len;
             cols = seq_len(first);
+            v->nested = 1;
             if (cols == 0)
                 return bs_yaml_error(m, first, err, "empty row");
             if (!(buf = malloc((size_t)rows * (size_t)cols * sizeof *buf)))

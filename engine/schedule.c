@@ -61,8 +61,8 @@ static int report_loop(bs_model *m, const int *indeg, bs_error *err)
     free(path);
     return bs_error_set(err, BS_E_MODEL, m->path, at->mark.line, at->mark.column,
                         "algebraic loop: %s (every block on it passes its input straight to "
-                        "its output; break it with an integrator or a strictly proper "
-                        "transfer function)", text);
+                        "its output; break it with a block whose output depends on its "
+                        "state only, such as an integrator)", text);
 }
 
 int bs_schedule(bs_model *m, bs_error *err)

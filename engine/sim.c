@@ -34,6 +34,7 @@ typedef struct {
     double period;            /* seconds between hits                        */
     long k;                   /* index of the next hit                       */
     double next;              /* t0 + k * period                             */
+    double last;              /* time of the last hit (-INFINITY: none yet)  */
     bs_call *cone;            /* outputs its samplers need, schedule order   */
     int n_cone;
 } bs_clock;
@@ -90,7 +91,34 @@ static int rhs(double t, const double *x, double *dx, void *user)
     bind(r, x, dx);
     call_all(r->out, r->n_out, t);
     call_all(r->deriv, r->n_deriv, t);
-    return 0;
+    double sum = 0; /* one pass: NaN or infinity anywhere makes it non-finite */
+    for (int i = 0; i < r->m->nx; i++)
+        sum += dx[i] * 0.0;
+    return sum == 0.0 ? 0 : 1; /* > 0: CVODE retries with a smaller step */
+}
+
+/* After the solver gave up: the first block, in schedule order, whose
+   output is not finite at (t, x) -- or else whose derivatives are not. */
+static const bs_block *find_nonfinite(bs_run *r, double t, const double *x)
+{
+    bind(r, x, r->scratch_dx);
+    call_all(r->out, r->n_out, t);
+    call_all(r->deriv, r->n_deriv, t);
+    const bs_model *m = r->m;
+    for (int k = 0; k < m->n_blocks; k++) { /* outputs first: the source of it */
+        const bs_block *b = &m->blocks[m->order[k]];
+        for (int p = 0; p < b->n_out; p++)
+            for (int e = 0; e < b->out_width[p]; e++)
+                if (!isfinite(b->y_ptr[p][e]))
+                    return b;
+    }
+    for (int k = 0; k < m->n_blocks; k++) {
+        const bs_block *b = &m->blocks[m->order[k]];
+        for (int e = 0; e < b->nx; e++)
+            if (!isfinite(b->ctx.dx[e]))
+                return b;
+    }
+    return NULL;
 }
 
 /* ---- Setting up a run ------------------------------------------------------ */
@@ -104,6 +132,7 @@ static int clock_for(bs_run *r, double period)
     memset(c, 0, sizeof *c);
     c->period = period;
     c->next = r->t0;
+    c->last = -INFINITY;
     return r->n_clocks++;
 }
 
@@ -208,8 +237,11 @@ static void run_free(bs_run *r)
 long bs_run_max_samples(const bs_ctx *c)
 {
     const bs_model *m = c->block->model;
-    double p = c->block->sample_period > 0 ? c->block->sample_period : m->sim.dt;
-    return (long)floor((m->run_t1 - m->sim.t0) / p * (1 + 1e-12) + 1e-9) + 1;
+    int grid = !(c->block->sample_period > 0);
+    double p = grid ? m->sim.dt : c->block->sample_period;
+    double n = floor((m->run_t1 - m->sim.t0) / p * (1 + 1e-12) + 1e-9) + 1;
+    n += grid; /* the output grid also samples the stop time when it is off the grid */
+    return n < BS_MAX_SAMPLES ? (long)n : (long)BS_MAX_SAMPLES;
 }
 
 /* ---- Progress on a terminal ------------------------------------------------ */
@@ -246,7 +278,7 @@ static int integrate(bs_run *r, const bs_run_options *opt, double *t_end, bs_sol
                      bs_error *err)
 {
     bs_model *m = r->m;
-    const double eps = 1e-9 * m->sim.dt;
+    const double eps = 1e-9 * fmin(m->sim.dt, r->t1 - r->t0);
     double t = r->t0;
     bs_progress prog = {.f = opt->progress, .started = wall()};
 
@@ -263,10 +295,15 @@ static int integrate(bs_run *r, const bs_run_options *opt, double *t_end, bs_sol
     int rc = 0;
     for (;;) {
         bind(r, x, r->scratch_dx);
+        int at_end = t >= r->t1 - eps;
         for (int c = 0; c < r->n_clocks; c++) {
             bs_clock *ck = &r->clocks[c];
-            if (ck->next > t + eps)
+            /* the output grid (clock 0) also samples the stop time when it
+               falls between grid points, so the last row is the end */
+            int on_grid = ck->next <= t + eps;
+            if (!on_grid && !(c == 0 && at_end && ck->last < t - eps))
                 continue;
+            ck->last = t;
             /* blocks in two due cones run twice: harmless, outputs are pure */
             call_all(ck->cone, ck->n_cone, t);
             for (int i = 0; i < r->n_samplers; i++)
@@ -274,6 +311,8 @@ static int integrate(bs_run *r, const bs_run_options *opt, double *t_end, bs_sol
                     r->samplers[i]->ctx.t = t;
                     r->samplers[i]->type->sample(&r->samplers[i]->ctx);
                 }
+            if (!on_grid)
+                continue;
             ck->k++;
             ck->next = r->t0 + (double)ck->k * ck->period;
         }
@@ -296,8 +335,16 @@ static int integrate(bs_run *r, const bs_run_options *opt, double *t_end, bs_sol
         if (at_event)
             target = next_event;
         if (*solver) {
-            if ((rc = bs_solver_advance(*solver, target, fmin(next_event, r->t1), err)) != 0)
+            if ((rc = bs_solver_advance(*solver, target, fmin(next_event, r->t1), err)) != 0) {
+                const bs_block *bad = find_nonfinite(r, bs_solver_time(*solver),
+                                                     bs_solver_state(*solver));
+                size_t len = strlen(err->message);
+                if (bad && len < sizeof err->message)
+                    snprintf(err->message + len, sizeof err->message - len,
+                             "; block '%s' gives a value that is not a finite number there",
+                             bad->name);
                 break;
+            }
             x = bs_solver_state(*solver);
         }
         t = target;
@@ -333,10 +380,16 @@ int bs_model_run(bs_model *m, const bs_run_options *opt, bs_results **results, b
     m->run_t1 = isnan(opt->stop_time) ? m->sim.t1 : opt->stop_time;
     m->partial = 0;
     m->run_error = err;
-    if (!(m->run_t1 > m->sim.t0))
+    if (!(m->run_t1 > m->sim.t0) || !isfinite(m->run_t1 - m->sim.t0))
         return bs_error_set(err, BS_E_MODEL, m->path, 0, 0,
-                            "--stop-time %g is not after the start time %g", m->run_t1,
-                            m->sim.t0);
+                            "--stop-time %g is not a finite time after the start time %g",
+                            m->run_t1, m->sim.t0);
+    if ((m->run_t1 - m->sim.t0) / m->sim.dt > BS_MAX_SAMPLES)
+        return bs_error_set(err, BS_E_MODEL, m->path, 0, 0,
+                            "--stop-time %g would make more than 1e12 output points",
+                            m->run_t1);
+    if (!m->out_dir[0])
+        return bs_error_set(err, BS_E_MODEL, m->path, 0, 0, "the output directory is empty");
     if (bs_mkdir_p(m->out_dir))
         return bs_error_set(err, BS_E_IO, m->path, 0, 0, "cannot create output directory '%s'",
                             m->out_dir);
@@ -349,7 +402,8 @@ int bs_model_run(bs_model *m, const bs_run_options *opt, bs_results **results, b
     int rc = run_prepare(&r, m, err);
     if (rc == 0)
         rc = bs_blocks_init(m, r.x, r.scratch_dx, r.t0, 1, err);
-    if (rc == 0)
+    int started = rc == 0; /* a block refused to start: nothing ran, touch no file */
+    if (started)
         rc = integrate(&r, opt, &t_end, &solver, err);
 
     /* finish even after a failure: sinks keep what was computed, marked partial */
@@ -357,7 +411,7 @@ int bs_model_run(bs_model *m, const bs_run_options *opt, bs_results **results, b
     bs_error finish_err;
     bs_error_clear(&finish_err);
     m->run_error = rc ? &finish_err : err;
-    for (int i = 0; i < m->n_blocks; i++) {
+    for (int i = 0; started && i < m->n_blocks; i++) {
         bs_block *b = &m->blocks[i];
         if (b->inited && b->type->finish && b->type->finish(&b->ctx) && rc == 0)
             rc = err->code ? err->code : BS_E_IO;
@@ -366,7 +420,7 @@ int bs_model_run(bs_model *m, const bs_run_options *opt, bs_results **results, b
     if (solver)
         bs_solver_get_stats(solver, &st);
     st.t_reached = t_end;
-    bs_results_set_status(*results, m->partial || rc != 0, t_end, &st);
+    bs_results_set_status(*results, m->partial, t_end, &st);
     bs_blocks_release(m);
     bs_solver_free(solver);
     run_free(&r);

@@ -113,3 +113,103 @@ void test_engine_solver_failure(void)
     bs_csv_free(c);
     bs_results_free(r);
 }
+
+/* A block that refuses to start (a psd whose record would begin after the
+   end) is a model error that writes nothing and removes nothing: the
+   earlier complete results in the directory stay. */
+void test_engine_init_failure_keeps_files(void)
+{
+    CHECK(bs_test_run("models/example.yaml", NULL, "keep", NULL) == 0);
+    CHECK(access(bs_test_out("keep", "scope.csv"), F_OK) == 0);
+    int rc = bs_test_run("tests/models/engine_badpsd.yaml", NULL, "keep", NULL);
+    CHECK(rc == BS_E_MODEL);
+    CHECK(access(bs_test_out("keep", "scope.csv"), F_OK) == 0);
+    CHECK(access(bs_test_out("keep", "scope.partial.csv"), F_OK) != 0);
+    /* and a scope too big to hold is refused the same way, without a leak */
+    char path[1024];
+    snprintf(path, sizeof path, "%s/tests/models/engine_long.yaml", bs_test_srcdir);
+    bs_error err;
+    bs_model *m = bs_model_load(path, NULL, 0, &err);
+    CHECK(m != NULL);
+    if (!m)
+        return;
+    bs_run_options opt = bs_run_defaults();
+    char out[1024];
+    snprintf(out, sizeof out, "%s/huge", bs_test_tmpdir);
+    opt.out_dir = out;
+    opt.stop_time = 1e9;
+    bs_results *r = NULL;
+    CHECK(bs_model_run(m, &opt, &r, &err) == BS_E_MODEL);
+    CHECK(strstr(err.message, "would record 100000000002 rows of 2 values") != NULL);
+    bs_results_free(r);
+    bs_model_free(m);
+}
+
+/* Two sinks naming one file is an error, not a silent overwrite. */
+void test_engine_same_file(void)
+{
+    bs_results *r = NULL;
+    CHECK(bs_test_run("tests/models/engine_samefile.yaml", NULL, "same", &r) == BS_E_MODEL);
+    bs_csv *c = bs_csv_read(bs_test_out("same", "same.csv"));
+    CHECK(bs_csv_col(c, "c") == 1 && bs_csv_rows(c) == 11); /* block a's, whole */
+    bs_csv_free(c);
+    bs_results_free(r);
+    /* nor may two columns of one file share a name */
+    char path[1024];
+    snprintf(path, sizeof path, "%s/tests/models/engine_duplabel.yaml", bs_test_srcdir);
+    bs_error err;
+    bs_model *m = bs_model_load(path, NULL, 0, &err);
+    CHECK(m != NULL);
+    if (!m)
+        return;
+    bs_run_options opt = bs_run_defaults();
+    char out[1024];
+    snprintf(out, sizeof out, "%s/duplabel", bs_test_tmpdir);
+    opt.out_dir = out;
+    r = NULL;
+    CHECK(bs_model_run(m, &opt, &r, &err) == BS_E_MODEL);
+    CHECK_STR(err.message, "block 'sc' (scope): signals 1 and 2 are both called 'c': give the "
+                           "scope labels");
+    CHECK(err.line == 5);
+    bs_results_free(r);
+    bs_model_free(m);
+}
+
+/* A stop time between output points still ends the recording: the last
+   row is the stop time itself (0, 0.3, 0.6, 0.9, 1). */
+void test_engine_stop_off_grid(void)
+{
+    bs_results *r = NULL;
+    CHECK(bs_test_run("tests/models/engine_offgrid.yaml", NULL, "offgrid", &r) == 0);
+    bs_csv *c = bs_csv_read(bs_test_out("offgrid", "sc.csv"));
+    CHECK(bs_csv_rows(c) == 5);
+    CHECK_CLOSE(bs_csv_get(c, 4, 0), 1.0, 0, 0);
+    CHECK_CLOSE(bs_csv_get(c, 3, 0), 0.9, 1e-15, 0);
+    double final = NAN;
+    CHECK(bs_results_get(r, "sc", "c", "final", &final) == 0);
+    CHECK_CLOSE(final, 1.0, 0, 0);
+    bs_csv_free(c);
+    bs_results_free(r);
+}
+
+/* A value that is not a number stops the solver with the block named. */
+void test_engine_not_a_number(void)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/tests/models/engine_nan.yaml", bs_test_srcdir);
+    bs_error err;
+    bs_model *m = bs_model_load(path, NULL, 0, &err);
+    CHECK(m != NULL);
+    if (!m)
+        return;
+    bs_run_options opt = bs_run_defaults();
+    char out[1024];
+    snprintf(out, sizeof out, "%s/nan", bs_test_tmpdir);
+    opt.out_dir = out;
+    bs_results *r = NULL;
+    CHECK(bs_model_run(m, &opt, &r, &err) == BS_E_SOLVER);
+    CHECK(strstr(err.message, "CV_FIRST_RHSFUNC_ERR") != NULL);
+    CHECK(strstr(err.message, "block 'ratio' gives a value that is not a finite number") != NULL);
+    bs_results_free(r);
+    bs_model_free(m);
+}

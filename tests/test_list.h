@@ -38,6 +38,10 @@ X(test_engine_schedule_order)
 X(test_engine_adams)
 X(test_engine_stop_time_and_rerun)
 X(test_engine_solver_failure)
+X(test_engine_init_failure_keeps_files)
+X(test_engine_same_file)
+X(test_engine_stop_off_grid)
+X(test_engine_not_a_number)
 
 /* bad models: test_bad.c */
 X(test_bad_models)

@@ -237,6 +237,57 @@ void test_sweep_shard_merge(void)
     snprintf(args, sizeof args, "sweep --merge '%s/" MODEL "'", bs_test_srcdir);
     CHECK(bs_test_cli(args, "merge_bad") == 2);
     CHECK(contains(tmp_path("merge_bad.err"), "not a sweep table"));
+
+    /* each number read back is checked, and the message names file and line */
+    static const struct {
+        const char *row, *message;   /* message: after "FILE: line 3: " */
+    } bad_rows[] = {
+        {"1,99999999999,1,2,complete",
+         "the variant count '99999999999' is not a whole number from 1 to 1000000000"},
+        {"1,3abc,1,2,complete", "the variant count '3abc' is not a whole number"},
+        {"1,0,1,2,complete", "the variant count '0' is not a whole number"},
+        {"1,3,1,2,complete", "the variant count 3 differs from the 2 before it"},
+        {"-1,2,1,2,complete", "the index '-1' is not a whole number from 0 to 1"},
+        {"2,2,1,2,complete", "the index '2' is not a whole number from 0 to 1"},
+        {"1x,2,1,2,complete", "the index '1x' is not a whole number"},
+        {"1,2,abc,2,complete", "parameter 'c': 'abc' is not a finite number"},
+        {"1,2,3abc,2,complete", "parameter 'c': '3abc' is not a finite number"},
+        {"1,2,inf,2,complete", "parameter 'c': 'inf' is not a finite number"},
+        {"1,2,,2,complete", "parameter 'c': '' is not a finite number"},
+        {"1,2,1,2x,complete", "metric 'amplitude:position': '2x' is neither a finite number"},
+        {"1,2,1,nan,complete", "metric 'amplitude:position': 'nan' is neither a finite number"},
+    };
+    for (size_t i = 0; i < sizeof bad_rows / sizeof bad_rows[0]; i++) {
+        char name[64], tag[32], expect[2048], file[1024];
+        snprintf(name, sizeof name, "bad_row%zu.csv", i);
+        snprintf(tag, sizeof tag, "merge_row%zu", i);
+        snprintf(file, sizeof file, "%s", tmp_path(name));
+        FILE *f = fopen(file, "w");
+        CHECK(f != NULL);
+        if (!f)
+            continue;
+        fprintf(f, "index,variants,c,amplitude:position,status\n0,2,1,2,complete\n%s\n",
+                bad_rows[i].row);
+        fclose(f);
+        snprintf(args, sizeof args, "sweep --merge '%s'", file);
+        int status = bs_test_cli(args, tag);
+        if (status != 2)
+            bs_test_fail(__FILE__, __LINE__, "row '%s': exit status %d, want 2", bad_rows[i].row,
+                         status);
+        snprintf(expect, sizeof expect, "%s: line 3: %s", file, bad_rows[i].message);
+        snprintf(name, sizeof name, "%s.err", tag);
+        CHECK(contains(tmp_path(name), expect));
+    }
+    /* an empty metric is how the writer writes one not available: accepted */
+    FILE *f = fopen(tmp_path("empty_metric.csv"), "w");
+    CHECK(f != NULL);
+    if (f) {
+        fputs("index,variants,c,amplitude:position,status\n0,2,1,,complete\n"
+              "1,2,-2.5e-07,1e+300,complete\n", f);
+        fclose(f);
+        snprintf(args, sizeof args, "sweep --merge '%s'", tmp_path("empty_metric.csv"));
+        CHECK(bs_test_cli(args, "merge_empty_metric") == 0);
+    }
 }
 
 /* A variant that cannot load or run fails its row, not the sweep. */

@@ -164,7 +164,7 @@ static void print_json(FILE *f, const char *model, const bs_model *m, const bs_r
 {
     fprintf(f, "{\"model\": ");
     bs_json_string(f, model);
-    fprintf(f, ", \"status\": \"%s\", \"t_end\": ", rc == 0 ? "complete" : "partial");
+    fprintf(f, ", \"status\": \"%s\", \"t_end\": ", bs_results_partial(r) ? "partial" : "complete");
     bs_json_number(f, bs_results_t_end(r));
     if (rc) {
         char msg[2048];
@@ -240,9 +240,10 @@ static void print_json(FILE *f, const char *model, const bs_model *m, const bs_r
 
 /* ---- Text summary ------------------------------------------------------------ */
 
-static void print_summary(FILE *f, const char *model, const bs_results *r, int rc)
+static void print_summary(FILE *f, const char *model, const bs_results *r)
 {
-    fprintf(f, "%s: %s, t = %g\n", model, rc == 0 ? "complete" : "PARTIAL (run did not finish)",
+    fprintf(f, "%s: %s, t = %g\n", model,
+            bs_results_partial(r) ? "PARTIAL (run did not finish)" : "complete",
             bs_results_t_end(r));
     int n = bs_results_count(r);
     const char *b, *t, *s, *k, *b2, *t2, *s2, *k2;
@@ -333,7 +334,7 @@ static int cmd_run(const options *o)
             print_json(stdout, o->model, m, r, rc, &err);
         } else {
             if (rc != BS_E_MODEL) /* a model error at init: nothing ran */
-                print_summary(stdout, o->model, r, rc);
+                print_summary(stdout, o->model, r);
             if (o->stats)
                 print_stats(stdout, bs_results_stats(r));
         }

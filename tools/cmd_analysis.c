@@ -565,6 +565,11 @@ int bs_cmd_tf(int argc, char **argv)
         rc = analysis_fail(&err);
         goto done;
     }
+    if (a.scale && !(isfinite(scale) && scale != 0)) {   /* 0: every coefficient 0 */
+        rc = bs_cli_usage_error("tf: --scale %s: the scale is %g; it must be nonzero and "
+                                "finite", a.scale, scale);
+        goto done;
+    }
     analysis_warn_nonlinear(l);
     int nx = bs_linear_state_count(l), ny = bs_linear_output_count(l);
     int *used = calloc((size_t)nx + 1, sizeof *used);

@@ -191,6 +191,36 @@ static int merge_error(const char *fmt, const char *file, const char *detail)
     return 2;
 }
 
+/* A whole number of decimal digits, nothing else (no sign, no spaces),
+   that is at most max: 0 and *out, or -1. */
+static int read_count(const char *s, long max, long *out)
+{
+    if (*s < '0' || *s > '9')
+        return -1;
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (*end || errno == ERANGE || v > max)
+        return -1;
+    *out = v;
+    return 0;
+}
+
+/* A finite decimal number (as %.17g writes it) and nothing else: 0 and
+   *out, or -1.  strtod alone would take leading spaces, "inf", "nan",
+   hexadecimal, and "3abc" (as 3). */
+static int read_number(const char *s, double *out)
+{
+    if (!*s || s[strspn(s, "0123456789+-.e")])
+        return -1;
+    char *end;
+    double v = strtod(s, &end);
+    if (*end || !isfinite(v))
+        return -1;
+    *out = v;
+    return 0;
+}
+
 /* The header "index,variants,<params>,<metrics>,status" into t (the first
    file) or checked against t (the others). */
 static int merge_header(bs_sweep_table *t, char **fields, int n, int first, const char *file)
@@ -220,32 +250,61 @@ static int merge_header(bs_sweep_table *t, char **fields, int n, int first, cons
     return 0;
 }
 
+/* The writer's cmd_sweep.c allows far fewer variants; this bound only
+   keeps a damaged file from overflowing an int or naming absurd counts. */
+#define MERGE_MAX_VARIANTS 1000000000L
+
+/* One data row "index,variants,<params>,<metrics>,status" into t.  The
+   fields are read back exactly as write_csv writes them: whole numbers,
+   finite parameters, and metrics that are finite or empty (not
+   available: write_csv writes every non-finite metric so). */
 static int merge_row(bs_sweep_table *t, char **fields, int n, const char *file, int line)
 {
-    char where[64];
+    char where[64], detail[BS_SWEEP_NAME_SIZE * 4];
     snprintf(where, sizeof where, "line %d", line);
     if (n != 3 + t->n_params + t->n_metrics)
         return merge_error("%s: %s has the wrong number of fields", file, where);
-    char *end;
-    long index = strtol(fields[0], &end, 10), variants = strtol(fields[1], NULL, 10);
-    if (*end || index < 0 || variants < 1 || index >= variants ||
-        (t->n_variants && variants != t->n_variants))
-        return merge_error("%s: %s: bad index or variant count", file, where);
+    long index, variants;
+    if (read_count(fields[1], MERGE_MAX_VARIANTS, &variants) || variants < 1) {
+        snprintf(detail, sizeof detail, "%s: the variant count '%.64s' is not a whole number "
+                 "from 1 to %ld", where, fields[1], MERGE_MAX_VARIANTS);
+        return merge_error("%s: %s", file, detail);
+    }
+    if (t->n_variants && variants != t->n_variants) {
+        snprintf(detail, sizeof detail, "%s: the variant count %ld differs from the %d before "
+                 "it", where, variants, t->n_variants);
+        return merge_error("%s: %s", file, detail);
+    }
+    if (read_count(fields[0], variants - 1, &index)) {
+        snprintf(detail, sizeof detail, "%s: the index '%.64s' is not a whole number from 0 "
+                 "to %ld", where, fields[0], variants - 1);
+        return merge_error("%s: %s", file, detail);
+    }
     t->n_variants = (int)variants;
-    bs_sweep_row *r = &t->rows[t->n_rows++];
+    bs_sweep_row *r = &t->rows[t->n_rows];
     memset(r, 0, sizeof *r);
     r->index = (int)index;
     for (int p = 0; p < t->n_params; p++)
-        r->params[p] = strtod(fields[2 + p], NULL);
+        if (read_number(fields[2 + p], &r->params[p])) {
+            snprintf(detail, sizeof detail, "%s: parameter '%.256s': '%.64s' is not a finite "
+                     "number", where, t->param_names[p], fields[2 + p]);
+            return merge_error("%s: %s", file, detail);
+        }
     for (int m = 0; m < t->n_metrics; m++) {
         const char *s = fields[2 + t->n_params + m];
-        r->metrics[m] = *s ? strtod(s, NULL) : NAN;
+        r->metrics[m] = NAN;
+        if (*s && read_number(s, &r->metrics[m])) {
+            snprintf(detail, sizeof detail, "%s: metric '%.256s': '%.64s' is neither a finite "
+                     "number nor empty", where, t->metric_names[m], s);
+            return merge_error("%s: %s", file, detail);
+        }
     }
     const char *status = fields[n - 1];
     r->failed = strcmp(status, "complete") != 0;
     if (r->failed && strncmp(status, "failed: ", 8) != 0)
         return merge_error("%s: %s: the status is neither complete nor failed: ...", file, where);
     snprintf(r->message, sizeof r->message, "%s", r->failed ? status + 8 : "");
+    t->n_rows++;
     return 0;
 }
 

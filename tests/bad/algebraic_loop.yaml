@@ -1,4 +1,4 @@
-# expect: 5:3: algebraic loop: k -> err -> k (every block on it passes its input straight to its output; break it with an integrator or a strictly proper transfer function)
+# expect: 5:3: algebraic loop: k -> err -> k (every block on it passes its input straight to its output; break it with a block whose output depends on its state only, such as an integrator)
 blocks:
   u:
     type: constant
