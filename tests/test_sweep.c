@@ -243,7 +243,7 @@ void test_sweep_shard_merge(void)
         const char *row, *message;   /* message: after "FILE: line 3: " */
     } bad_rows[] = {
         {"1,99999999999,1,2,complete",
-         "the variant count '99999999999' is not a whole number from 1 to 1000000000"},
+         "the variant count '99999999999' is not a whole number from 1 to 1000000"},
         {"1,3abc,1,2,complete", "the variant count '3abc' is not a whole number"},
         {"1,0,1,2,complete", "the variant count '0' is not a whole number"},
         {"1,3,1,2,complete", "the variant count 3 differs from the 2 before it"},

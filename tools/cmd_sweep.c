@@ -97,7 +97,6 @@
 
 #define MAX_PARAMS BS_SWEEP_MAX_PARAMS   /* swept + tied                  */
 #define MAX_METRICS BS_SWEEP_MAX_METRICS
-#define MAX_VARIANTS 1000000
 #define NAME_SIZE BS_SWEEP_NAME_SIZE
 #define MESSAGE_SIZE BS_SWEEP_MESSAGE_SIZE
 
@@ -209,9 +208,9 @@ static int range_values(parameter *p, const char *spec, double start, double ste
     if (steps < -1e-9)
         return bs_cli_usage_error("sweep: --param %s=%s: bad range (a step of %g never gets "
                                   "from %g to %g)", p->name, spec, step, start, stop);
-    if (steps > MAX_VARIANTS)
-        return bs_cli_usage_error("sweep: --param %s=%s: more than %d values", p->name, spec,
-                                  MAX_VARIANTS);
+    if (steps > BS_SWEEP_MAX_VARIANTS)
+        return bs_cli_usage_error("sweep: --param %s=%s: more than %ld values", p->name, spec,
+                                  BS_SWEEP_MAX_VARIANTS);
     p->n = (int)floor(steps + 1e-9) + 1;
     p->values = malloc((size_t)p->n * sizeof *p->values);
     if (!p->values)
@@ -234,15 +233,16 @@ static int linspace_values(parameter *p, const char *spec, char *inner)
                                   p->name, spec);
     if (number(parts[0], what, &a) || number(parts[1], what, &b) || number(parts[2], what, &n))
         return 2;
-    if (!(n >= 1 && n <= MAX_VARIANTS && n == floor(n)))
+    if (!(n >= 1 && n <= BS_SWEEP_MAX_VARIANTS && n == floor(n)))
         return bs_cli_usage_error("sweep: --param %s=%s: the count must be a whole number "
-                                  "from 1 to %d", p->name, spec, MAX_VARIANTS);
+                                  "from 1 to %ld", p->name, spec, BS_SWEEP_MAX_VARIANTS);
     p->n = (int)n;
     p->values = malloc((size_t)p->n * sizeof *p->values);
     if (!p->values)
         return bs_cli_usage_error("sweep: out of memory");
     for (int i = 0; i < p->n; i++)
-        p->values[i] = p->n == 1 ? a : a + (b - a) * i / (p->n - 1);
+        p->values[i] = p->n == 1 ? a : a * (1.0 - (double)i / (p->n - 1)) +
+                                       b * ((double)i / (p->n - 1)); /* no b - a overflow */
     p->values[p->n - 1] = p->n == 1 ? a : b;
     return 0;
 }
@@ -307,7 +307,8 @@ static int parse_shard(const char *text, sweep_args *a)
     if (!(slash = strchr(copy, '/')))
         return -1;
     *slash = 0;
-    if (parse_int(copy, 1, MAX_VARIANTS, &k) || parse_int(slash + 1, 1, MAX_VARIANTS, &n) || k > n)
+    if (parse_int(copy, 1, (int)BS_SWEEP_MAX_VARIANTS, &k) ||
+        parse_int(slash + 1, 1, (int)BS_SWEEP_MAX_VARIANTS, &n) || k > n)
         return -1;
     a->shard_k = (int)k;
     a->shard_n = (int)n;
@@ -563,8 +564,9 @@ static int count_variants(const sweep_args *a, int *n)
     double total = 1;
     for (int p = 0; p < a->n_swept; p++)
         total *= a->params[p].n;
-    if (total > MAX_VARIANTS)
-        return bs_cli_usage_error("sweep: %.0f variants; at most %d", total, MAX_VARIANTS);
+    if (total > BS_SWEEP_MAX_VARIANTS)
+        return bs_cli_usage_error("sweep: %.0f variants; at most %ld", total,
+                                  BS_SWEEP_MAX_VARIANTS);
     *n = (int)total;
     return 0;
 }

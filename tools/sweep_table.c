@@ -252,7 +252,6 @@ static int merge_header(bs_sweep_table *t, char **fields, int n, int first, cons
 
 /* The writer's cmd_sweep.c allows far fewer variants; this bound only
    keeps a damaged file from overflowing an int or naming absurd counts. */
-#define MERGE_MAX_VARIANTS 1000000000L
 
 /* One data row "index,variants,<params>,<metrics>,status" into t.  The
    fields are read back exactly as write_csv writes them: whole numbers,
@@ -265,9 +264,9 @@ static int merge_row(bs_sweep_table *t, char **fields, int n, const char *file, 
     if (n != 3 + t->n_params + t->n_metrics)
         return merge_error("%s: %s has the wrong number of fields", file, where);
     long index, variants;
-    if (read_count(fields[1], MERGE_MAX_VARIANTS, &variants) || variants < 1) {
+    if (read_count(fields[1], BS_SWEEP_MAX_VARIANTS, &variants) || variants < 1) {
         snprintf(detail, sizeof detail, "%s: the variant count '%.64s' is not a whole number "
-                 "from 1 to %ld", where, fields[1], MERGE_MAX_VARIANTS);
+                 "from 1 to %ld", where, fields[1], BS_SWEEP_MAX_VARIANTS);
         return merge_error("%s: %s", file, detail);
     }
     if (t->n_variants && variants != t->n_variants) {

@@ -7,6 +7,7 @@
 #ifndef BS_SWEEP_TABLE_H
 #define BS_SWEEP_TABLE_H
 
+#define BS_SWEEP_MAX_VARIANTS 1000000L /* in one sweep; a merge checks it too */
 #define BS_SWEEP_MAX_PARAMS 16     /* swept + tied                           */
 #define BS_SWEEP_MAX_METRICS 32
 #define BS_SWEEP_NAME_SIZE 256
@@ -38,7 +39,8 @@ int bs_sweep_report(const bs_sweep_table *t, int json, const char *csv);
 
 /* Merge the tables in files[0..n) (from --shard runs) by index and report
    the result as bs_sweep_report does.  A file that is not a sweep table,
-   columns that differ, or a duplicate or missing index: a message and 2. */
+   columns that differ, a duplicate or missing index, or a field that is
+   not a number of the kind the writer writes: a message and 2. */
 int bs_sweep_merge(char *const *files, int n, int json, const char *csv);
 
 #endif
