@@ -70,8 +70,8 @@ blocksim_dep = declare_dependency(link_with : libblocksim,
   include_directories : engine_inc,
   dependencies : [m_dep, yaml_dep, fftw_dep, sundials_dep, lapacke_dep])
 
-plot_src = files('tools/plot.c')
-blocksim_exe = executable('blocksim', 'tools/blocksim.c', 'tools/cli.c', plot_src,
+plot_src = files('tools/plot.c', 'tools/cli.c')  # also linked into the tests
+blocksim_exe = executable('blocksim', 'tools/blocksim.c', plot_src,
   'tools/cmd_plot.c', 'tools/cmd_sweep.c', 'tools/sweep_table.c',
   'tools/cmd_analysis.c', 'tools/cmd_modes.c',
   dependencies : [blocksim_dep, plplot_dep], install : true)

@@ -20,11 +20,7 @@ static double damped(double t)
    nothing is a warning, not an error. */
 void test_engine_schedule_order(void)
 {
-    char path[1024];
-    snprintf(path, sizeof path, "%s/tests/models/engine_reverse.yaml", bs_test_srcdir);
-    bs_error err;
-    bs_model *m = bs_model_load(path, NULL, 0, &err);
-    CHECK(m != NULL);
+    bs_model *m = bs_test_load("tests/models/engine_reverse.yaml");
     if (!m)
         return;
     CHECK(bs_model_warning_count(m) == 1);
@@ -62,17 +58,11 @@ void test_engine_adams(void)
    model starts again from the initial state and gives the same numbers. */
 void test_engine_stop_time_and_rerun(void)
 {
-    char path[1024];
-    snprintf(path, sizeof path, "%s/models/example.yaml", bs_test_srcdir);
     bs_error err;
-    bs_model *m = bs_model_load(path, NULL, 0, &err);
-    CHECK(m != NULL);
+    bs_model *m = bs_test_load("models/example.yaml");
     if (!m)
         return;
-    bs_run_options opt = bs_run_defaults();
-    char out[1024];
-    snprintf(out, sizeof out, "%s/rerun", bs_test_tmpdir);
-    opt.out_dir = out;
+    bs_run_options opt = bs_test_options("rerun");
     opt.stop_time = 2.5;
     bs_results *r1 = NULL, *r2 = NULL;
     CHECK(bs_model_run(m, &opt, &r1, &err) == 0);
@@ -126,17 +116,11 @@ void test_engine_init_failure_keeps_files(void)
     CHECK(access(bs_test_out("keep", "scope.csv"), F_OK) == 0);
     CHECK(access(bs_test_out("keep", "scope.partial.csv"), F_OK) != 0);
     /* and a scope too big to hold is refused the same way, without a leak */
-    char path[1024];
-    snprintf(path, sizeof path, "%s/tests/models/engine_long.yaml", bs_test_srcdir);
     bs_error err;
-    bs_model *m = bs_model_load(path, NULL, 0, &err);
-    CHECK(m != NULL);
+    bs_model *m = bs_test_load("tests/models/engine_long.yaml");
     if (!m)
         return;
-    bs_run_options opt = bs_run_defaults();
-    char out[1024];
-    snprintf(out, sizeof out, "%s/huge", bs_test_tmpdir);
-    opt.out_dir = out;
+    bs_run_options opt = bs_test_options("huge");
     opt.stop_time = 1e9;
     bs_results *r = NULL;
     CHECK(bs_model_run(m, &opt, &r, &err) == BS_E_MODEL);
@@ -155,17 +139,11 @@ void test_engine_same_file(void)
     bs_csv_free(c);
     bs_results_free(r);
     /* nor may two columns of one file share a name */
-    char path[1024];
-    snprintf(path, sizeof path, "%s/tests/models/engine_duplabel.yaml", bs_test_srcdir);
     bs_error err;
-    bs_model *m = bs_model_load(path, NULL, 0, &err);
-    CHECK(m != NULL);
+    bs_model *m = bs_test_load("tests/models/engine_duplabel.yaml");
     if (!m)
         return;
-    bs_run_options opt = bs_run_defaults();
-    char out[1024];
-    snprintf(out, sizeof out, "%s/duplabel", bs_test_tmpdir);
-    opt.out_dir = out;
+    bs_run_options opt = bs_test_options("duplabel");
     r = NULL;
     CHECK(bs_model_run(m, &opt, &r, &err) == BS_E_MODEL);
     CHECK_STR(err.message, "block 'sc' (scope): signals 1 and 2 are both called 'c': give the "
@@ -195,17 +173,11 @@ void test_engine_stop_off_grid(void)
 /* A value that is not a number stops the solver with the block named. */
 void test_engine_not_a_number(void)
 {
-    char path[1024];
-    snprintf(path, sizeof path, "%s/tests/models/engine_nan.yaml", bs_test_srcdir);
     bs_error err;
-    bs_model *m = bs_model_load(path, NULL, 0, &err);
-    CHECK(m != NULL);
+    bs_model *m = bs_test_load("tests/models/engine_nan.yaml");
     if (!m)
         return;
-    bs_run_options opt = bs_run_defaults();
-    char out[1024];
-    snprintf(out, sizeof out, "%s/nan", bs_test_tmpdir);
-    opt.out_dir = out;
+    bs_run_options opt = bs_test_options("nan");
     bs_results *r = NULL;
     CHECK(bs_model_run(m, &opt, &r, &err) == BS_E_SOLVER);
     CHECK(strstr(err.message, "CV_FIRST_RHSFUNC_ERR") != NULL);

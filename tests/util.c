@@ -70,6 +70,31 @@ int bs_test_cli(const char *args, const char *tag)
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
+bs_model *bs_test_load(const char *model)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/%s", bs_test_srcdir, model);
+    bs_error err;
+    bs_model *m = bs_model_load(path, NULL, 0, &err);
+    if (!m) {
+        char msg[2048];
+        bs_error_format(&err, msg, sizeof msg);
+        bs_test_fail(__FILE__, __LINE__, "loading %s: %s", model, msg);
+    }
+    return m;
+}
+
+bs_run_options bs_test_options(const char *tag)
+{
+    static char dirs[4][1024];
+    static int next;
+    char *dir = dirs[next++ % 4];
+    snprintf(dir, sizeof dirs[0], "%s/%s", bs_test_tmpdir, tag);
+    bs_run_options opt = bs_run_defaults();
+    opt.out_dir = dir;
+    return opt;
+}
+
 const char *bs_test_out(const char *tag, const char *file)
 {
     static char buf[2048];

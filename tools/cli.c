@@ -70,3 +70,30 @@ bs_model *bs_cli_load(const char *path, const bs_override *ov, int n_ov)
     }
     return m;
 }
+
+int bs_csv_split(char *line, char **fields, int max)
+{
+    int n = 0;
+    char *r = line;
+    while (n < max) {
+        char *w = r;
+        fields[n++] = w;
+        if (*r == '"') {
+            for (r++; *r && !(r[0] == '"' && r[1] != '"'); r++) {
+                if (r[0] == '"')
+                    r++;               /* "" is one quote */
+                *w++ = *r;
+            }
+            if (*r == '"')
+                r++;
+        }
+        while (*r && *r != ',')
+            *w++ = *r++;
+        int more = *r == ',';
+        *w = 0;
+        if (!more)
+            break;
+        r++;
+    }
+    return n;
+}

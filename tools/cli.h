@@ -25,6 +25,10 @@ int bs_cli_override(char *arg, bs_override *ov, int *n_ov);
 /* Print "blocksim: <message>\n(see blocksim --help)" and return 2. */
 int bs_cli_usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
+/* Split a CSV line in place into at most max fields, undoing RFC 4180
+   quotes ("a,""b""" is a,"b"); returns the number of fields. */
+int bs_csv_split(char *line, char **fields, int max);
+
 /* Load a model, printing its error or warnings; NULL on failure. */
 bs_model *bs_cli_load(const char *path, const bs_override *ov, int n_ov);
 

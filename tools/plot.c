@@ -28,6 +28,7 @@
 
 #include <plplot.h>
 
+#include "cli.h"
 #include "plot.h"
 
 #define MAX_PANELS 8
@@ -50,35 +51,6 @@ static void table_free(table *t)
     free(t->names);
     free(t->v);
     memset(t, 0, sizeof *t);
-}
-
-/* Split a line in place into at most max fields, undoing CSV quotes
-   ("a,""b""" is a,"b"); returns the number of fields. */
-static int split_fields(char *line, char **fields, int max)
-{
-    int n = 0;
-    char *r = line;
-    while (n < max) {
-        char *w = r;
-        fields[n++] = w;
-        if (*r == '"') {
-            for (r++; *r && !(r[0] == '"' && r[1] != '"'); r++) {
-                if (r[0] == '"')
-                    r++;               /* "" is one quote */
-                *w++ = *r;
-            }
-            if (*r == '"')
-                r++;
-        }
-        while (*r && *r != ',')
-            *w++ = *r++;
-        int more = *r == ',';
-        *w = 0;
-        if (!more)
-            break;
-        r++;
-    }
-    return n;
 }
 
 static double field_number(const char *s)
@@ -132,7 +104,7 @@ static int table_read(const char *path, table *t, char *err, size_t err_size)
             break;
         }
         fields = grown;
-        int n = split_fields(line, fields, max);
+        int n = bs_csv_split(line, fields, max);
         if (t->names) {
             rc = table_add_row(t, fields, n);
             continue;

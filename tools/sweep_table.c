@@ -155,34 +155,6 @@ int bs_sweep_report(const bs_sweep_table *t, int json, const char *csv)
 
 /* ---- Merging shards ------------------------------------------------------------ */
 
-/* Split a CSV line in place, undoing RFC 4180 quotes; the field count. */
-static int split_csv(char *line, char **fields, int max)
-{
-    int n = 0;
-    char *r = line;
-    while (n < max) {
-        char *w = r;
-        fields[n++] = w;
-        if (*r == '"') {
-            for (r++; *r && !(r[0] == '"' && r[1] != '"'); r++) {
-                if (r[0] == '"')
-                    r++;
-                *w++ = *r;
-            }
-            if (*r == '"')
-                r++;
-        }
-        while (*r && *r != ',')
-            *w++ = *r++;
-        int more = *r == ',';
-        *w = 0;
-        if (!more)
-            break;
-        r++;
-    }
-    return n;
-}
-
 static int merge_error(const char *fmt, const char *file, const char *detail)
 {
     fprintf(stderr, "blocksim: sweep --merge: ");
@@ -318,7 +290,7 @@ static int merge_file(bs_sweep_table *t, const char *file, int first, int *cap)
     while (rc == 0 && getline(&line, &size, f) > 0) {
         number++;
         line[strcspn(line, "\r\n")] = 0;
-        int n = split_csv(line, fields, (int)(sizeof fields / sizeof fields[0]));
+        int n = bs_csv_split(line, fields, (int)(sizeof fields / sizeof fields[0]));
         if (number == 1) {
             rc = merge_header(t, fields, n, first, file);
             continue;
