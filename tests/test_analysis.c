@@ -450,21 +450,6 @@ void test_analysis_nonlinear(void)
 
 /* ---- The commands ------------------------------------------------------------------ */
 
-static const char *output_of(const char *tag, const char *ext)
-{
-    static char buf[65536];
-    char path[1024];
-    snprintf(path, sizeof path, "%s/%s.%s", bs_test_tmpdir, tag, ext);
-    buf[0] = 0;
-    FILE *f = fopen(path, "r");
-    if (f) {
-        size_t n = fread(buf, 1, sizeof buf - 1, f);
-        buf[n] = 0;
-        fclose(f);
-    }
-    return buf;
-}
-
 #define SUSP "models/suspension.yaml"
 #define FIG3 "--states fig3_xdot,fig3_x,fig3_thetadot,fig3_theta"
 #define ROAD "tests/models/analysis_road.yaml"
@@ -515,10 +500,10 @@ void test_analysis_cli_exit_codes(void)
         int status = bs_test_cli(cases[i].args, tag);
         if (status != cases[i].status)
             bs_test_fail(__FILE__, __LINE__, "blocksim %s: exit %d, want %d; stderr: %s",
-                         cases[i].args, status, cases[i].status, output_of(tag, "err"));
-        if (cases[i].message && !strstr(output_of(tag, "err"), cases[i].message))
+                         cases[i].args, status, cases[i].status, bs_test_text(tag, "err"));
+        if (cases[i].message && !strstr(bs_test_text(tag, "err"), cases[i].message))
             bs_test_fail(__FILE__, __LINE__, "blocksim %s: stderr lacks \"%s\": %s",
-                         cases[i].args, cases[i].message, output_of(tag, "err"));
+                         cases[i].args, cases[i].message, bs_test_text(tag, "err"));
     }
 }
 
@@ -527,27 +512,27 @@ void test_analysis_cli_output(void)
     /* --ic-overrides with --mode: stdout is exactly the arguments */
     CHECK(bs_test_cli("modes " SUSP " " FIG3 " --normalize fig3_theta --ic-overrides "
               "x0=fig3_x,theta0=fig3_theta --mode 1", "analysis_ic") == 0);
-    CHECK_STR(output_of("analysis_ic", "out"), "-p x0=-2.096291202 -p theta0=1\n");
-    CHECK_STR(output_of("analysis_ic", "err"), "");
+    CHECK_STR(bs_test_text("analysis_ic", "out"), "-p x0=-2.096291202 -p theta0=1\n");
+    CHECK_STR(bs_test_text("analysis_ic", "err"), "");
     CHECK(bs_test_cli("modes " SUSP " " FIG3 " --normalize fig3_theta --ic-overrides "
               "x0=fig3_x,theta0=fig3_theta --mode 2", "analysis_ic2") == 0);
-    CHECK_STR(output_of("analysis_ic2", "out"), "-p x0=0.5962912018 -p theta0=1\n");
+    CHECK_STR(bs_test_text("analysis_ic2", "out"), "-p x0=0.5962912018 -p theta0=1\n");
 
     /* part d: the table names the dominant mode; JSON agrees */
     CHECK(bs_test_cli("modes " SUSP " " FIG3 " --decompose -p x0=0.014 -p theta0=0.05 "
               "--shape-states fig3_x,fig3_theta", "analysis_partd") == 0);
-    CHECK(strstr(output_of("analysis_partd", "out"), "mode 2 dominates") != NULL);
-    CHECK(strstr(output_of("analysis_partd", "out"), "-0.01231231517") != NULL);
+    CHECK(strstr(bs_test_text("analysis_partd", "out"), "mode 2 dominates") != NULL);
+    CHECK(strstr(bs_test_text("analysis_partd", "out"), "-0.01231231517") != NULL);
     CHECK(bs_test_cli("modes " SUSP " " FIG3 " --decompose -p x0=0.014 -p theta0=0.05 --json",
               "analysis_partd_json") == 0);
-    const char *json = output_of("analysis_partd_json", "out");
+    const char *json = bs_test_text("analysis_partd_json", "out");
     CHECK(json[0] == '{' && strstr(json, "\"dominant_mode\": 2}") != NULL);
     CHECK(strstr(json, "\"zeta\": 0.2570129023") != NULL);
 
     /* tf --scale m*J prints the reference's (Cramer's rule) coefficients */
     CHECK(bs_test_cli("tf " SUSP " --input fig11_y1 --input fig11_y1dot*s --output fig11_x "
               "--scale m*J --json", "analysis_tf") == 0);
-    json = output_of("analysis_tf", "out");
+    json = bs_test_text("analysis_tf", "out");
     CHECK(strstr(json, "\"num_scaled\": [7500000, 108750000, 675000000, 3375000000]") != NULL);
     CHECK(strstr(json, "\"den_scaled\": [5000000, 34500000, 401250000, 1125000000, "
                        "5625000000]") != NULL);
@@ -570,7 +555,7 @@ void test_analysis_cli_output(void)
     /* --steady on the suspension, c = 3000 */
     CHECK(bs_test_cli("freqresp " SUSP " --steady --output fig8_x,fig11_theta --json",
               "analysis_steady") == 0);
-    json = output_of("analysis_steady", "out");
+    json = bs_test_text("analysis_steady", "out");
     CHECK(strstr(json, "\"fig8_x\": {\"amplitude\": 0.0001185296332") != NULL);
     CHECK(strstr(json, "\"fig11_theta\": {\"amplitude\": 0.002196470325") != NULL);
 }

@@ -14,16 +14,6 @@
 
 static const double two_pi = 6.283185307179586476925286766559;
 
-/* A result that must exist: NAN (and a failure at the caller's line) if not. */
-static double get(const bs_results *r, const char *block, const char *signal,
-                  const char *key, int line)
-{
-    double v = NAN;
-    if (!r || bs_results_get(r, block, signal, key, &v) != 0)
-        bs_test_fail(__FILE__, line, "no result %s %s %s", block, signal, key);
-    return v;
-}
-#define RESULT(r, block, signal, key) get(r, block, signal, key, __LINE__)
 
 /* ---- psd ----------------------------------------------------------------- */
 

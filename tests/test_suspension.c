@@ -90,16 +90,6 @@ static const double mode1_wd = 4.967586354, mode2_wd = 6.168110393;   /* modeN.w
 #define FIG11_X "fig11_x [mm]"
 #define FIG11_THETA "fig11_theta [mrad]"
 
-/* A result that must exist: NAN (and a failure at the caller's line) if not. */
-static double get(const bs_results *r, const char *block, const char *signal,
-                  const char *key, int line)
-{
-    double v = NAN;
-    if (!r || bs_results_get(r, block, signal, key, &v) != 0)
-        bs_test_fail(__FILE__, line, "no result %s '%s' %s", block, signal, key);
-    return v;
-}
-#define RESULT(r, block, signal, key) get(r, block, signal, key, __LINE__)
 
 /* Run a model with overrides into tag/; NULL results (and a failure) if
    the run fails. */
@@ -194,8 +184,8 @@ static void check_road(const bs_results *r, const char *tag, double x_amp, doubl
     const char *theta_scope[2] = {"fig8_pitch", "fig11_pitch"};
     const char *theta_col[2] = {FIG8_THETA, FIG11_THETA};
     for (int f = 0; f < 2; f++) {
-        double gx = TO_SI * get(r, x_scope[f], x_col[f], "amplitude", line);
-        double gt = TO_SI * get(r, theta_scope[f], theta_col[f], "amplitude", line);
+        double gx = TO_SI * bs_test_result(r, x_scope[f], x_col[f], "amplitude", __FILE__, line);
+        double gt = TO_SI * bs_test_result(r, theta_scope[f], theta_col[f], "amplitude", __FILE__, line);
         if (!(fabs(gx - x_amp) <= 1e-4 * x_amp))
             bs_test_fail(__FILE__, line, "%s: %s amplitude %.10g m, want %.10g", tag,
                          x_scope[f], gx, x_amp);
@@ -213,12 +203,14 @@ static void check_road(const bs_results *r, const char *tag, double x_amp, doubl
    mode in x and in θ alike, so θ's peak is the same bin. */
 static void check_spectrum(const bs_results *r, double peak, int line)
 {
-    CHECK_CLOSE(get(r, "fig3_bounce_psd", "fig3_x", "peak_rad_s", line), peak, 1e-9, 0);
-    CHECK_CLOSE(get(r, "fig3_pitch_psd", "fig3_theta", "peak_rad_s", line), peak, 1e-9, 0);
-    CHECK_CLOSE(get(r, "fig3_bounce_psd", "fig3_x", "resolution_rad_s", line),
+    CHECK_CLOSE(bs_test_result(r, "fig3_bounce_psd", "fig3_x", "peak_rad_s", __FILE__, line),
+                peak, 1e-9, 0);
+    CHECK_CLOSE(bs_test_result(r, "fig3_pitch_psd", "fig3_theta", "peak_rad_s", __FILE__, line),
+                peak, 1e-9, 0);
+    CHECK_CLOSE(bs_test_result(r, "fig3_bounce_psd", "fig3_x", "resolution_rad_s", __FILE__, line),
                 psd_resolution, 1e-9, 0);
-    CHECK_CLOSE(get(r, "fig3_pitch_psd", "fig3_theta", "resolution_rad_s", line),
-                psd_resolution, 1e-9, 0);
+    CHECK_CLOSE(bs_test_result(r, "fig3_pitch_psd", "fig3_theta", "resolution_rad_s", __FILE__,
+                               line), psd_resolution, 1e-9, 0);
 }
 
 /* ---- Part e: the transfer functions as the engine reads them ------------- */

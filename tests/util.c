@@ -95,6 +95,30 @@ bs_run_options bs_test_options(const char *tag)
     return opt;
 }
 
+const char *bs_test_text(const char *tag, const char *ext)
+{
+    static char buf[1 << 16];
+    char path[1024];
+    snprintf(path, sizeof path, "%s/%s.%s", bs_test_tmpdir, tag, ext);
+    buf[0] = 0;
+    FILE *f = fopen(path, "r");
+    if (f) {
+        size_t n = fread(buf, 1, sizeof buf - 1, f);
+        buf[n] = 0;
+        fclose(f);
+    }
+    return buf;
+}
+
+double bs_test_result(const bs_results *r, const char *block, const char *signal,
+                      const char *key, const char *file, int line)
+{
+    double v = NAN;
+    if (!r || bs_results_get(r, block, signal, key, &v) != 0)
+        bs_test_fail(file, line, "no result %s '%s' %s", block, signal ? signal : "-", key);
+    return v;
+}
+
 const char *bs_test_out(const char *tag, const char *file)
 {
     static char buf[2048];

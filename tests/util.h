@@ -27,6 +27,16 @@ bs_model *bs_test_load(const char *model);
    few static buffers: fine for the options of one or two runs at once). */
 bs_run_options bs_test_options(const char *tag);
 
+/* The text of tmpdir/TAG.EXT (a CLI run's "out" or "err"), at most 64 KiB,
+   in a static buffer; "" if there is no such file. */
+const char *bs_test_text(const char *tag, const char *ext);
+
+/* A result that must exist: NAN and a test failure at the caller's line
+   if it does not. */
+double bs_test_result(const bs_results *r, const char *block, const char *signal,
+                      const char *key, const char *file, int line);
+#define RESULT(r, block, signal, key) bs_test_result(r, block, signal, key, __FILE__, __LINE__)
+
 /* Path of a file written by test run `tag`: tmpdir/tag/file (static buffer). */
 const char *bs_test_out(const char *tag, const char *file);
 
