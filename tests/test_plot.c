@@ -226,7 +226,8 @@ void test_plot_partial(void)
 }
 
 /* blocksim plot: re-plot CSVs into a directory, with a title and size;
-   a sweep table draws its metrics. */
+   a sweep table draws its metrics; freqresp --csv FILE --plot draws a
+   Bode plot beside FILE, and `blocksim plot` knows that CSV too. */
 void test_plot_command(void)
 {
     char args[4096], path[2048], dir[1024];
@@ -250,6 +251,28 @@ void test_plot_command(void)
     CHECK_PNG(path, 960, 600);
     snprintf(path, sizeof path, "%s/plot_sweep.svg", bs_test_tmpdir);
     CHECK_SVG(path, "sweep 'plot_sweep' over c");
+
+    snprintf(args, sizeof args, "freqresp models/suspension.yaml --input fig11_y1 "
+             "--input 'fig11_y1dot*s' --output fig11_x,fig11_theta --from 0.5 --to 100 "
+             "--points 50 --csv '%s/plot_bode.csv' --plot", bs_test_tmpdir);
+    CHECK(bs_test_cli(args, "plot_bode") == 0);
+    snprintf(path, sizeof path, "%s/plot_bode.png", bs_test_tmpdir);
+    CHECK_PNG(path, 960, 600);
+    snprintf(path, sizeof path, "%s/plot_bode.svg", bs_test_tmpdir);
+    CHECK_SVG(path, "frequency response 'plot_bode'");
+    char *bode_err = tmp_text("plot_bode.err");
+    CHECK(bode_err && bode_err[0] == 0);           /* PLplot is silent */
+    free(bode_err);
+    snprintf(args, sizeof args, "plot '%s/plot_bode.csv' --out '%s' --title 'Bode: x, theta'",
+             bs_test_tmpdir, dir);
+    CHECK(bs_test_cli(args, "plot_bode_again") == 0);
+    snprintf(path, sizeof path, "%s/plot_bode.svg", dir);
+    CHECK_SVG(path, "Bode: x, theta");
+    CHECK(bs_test_cli("freqresp models/suspension.yaml --input fig11_y1 --output fig11_x "
+                      "--plot", "plot_bode_no_csv") == 2);
+    char *no_csv = tmp_text("plot_bode_no_csv.err");
+    CHECK(no_csv && strstr(no_csv, "--plot draws the --csv file") != NULL);
+    free(no_csv);
 
     CHECK(bs_test_cli("plot", "plot_none") == 2);
     CHECK(bs_test_cli("plot x.csv --size 5x5", "plot_size") == 2);

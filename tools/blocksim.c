@@ -43,7 +43,7 @@ static const char usage[] =
     "           and a summary is printed (JSON with --json)\n"
     "  check    load and check MODEL and print the block schedule\n"
     "  blocks   list the block types, or describe one\n"
-    "  plot     draw CSV files (scope, psd, sweep) as NAME.png and NAME.svg\n"
+    "  plot     draw CSV files (scope, psd, sweep, freqresp) as NAME.png and NAME.svg\n"
     "  sweep    run MODEL over a grid of parameter values, in parallel, and\n"
     "           tabulate metrics of scope signals (blocksim sweep --help)\n"
     "  linearize A, B, C, D of the diagram around its initial state\n"

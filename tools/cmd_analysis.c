@@ -8,7 +8,7 @@
  *                  [--ic-overrides PARAM=STATE,... [--mode N]] [--decompose]
  *   blocksim tf MODEL --input SRC[*s^K]... --output SIG... [--states B,...] [--scale EXPR]
  *   blocksim freqresp MODEL --input SRC[*s^K]... --output SIG... [--states B,...]
- *                  [--from W0 --to W1 --points N | --at W] [--csv FILE]
+ *                  [--from W0 --to W1 --points N | --at W] [--csv FILE [--plot]]
  *   blocksim freqresp MODEL --steady --output SIG... [--states B,...]
  * each also takes -p NAME=VALUE... and --json.
  *
@@ -23,7 +23,9 @@
  * (the result is that of its linearization at the initial state, and
  * says "linear": false) and an error for --steady (superposing sines
  * needs linearity).  The options each command takes are data (the tables
- * below), checked in one place.
+ * below), checked in one place.  freqresp --plot draws the --csv file as
+ * a Bode plot (plot.h), FILE less ".csv" plus .png and .svg, once the
+ * file is written.
  *
  * --ic-overrides x0=fig3_x,theta0=fig3_theta: the parameters that set
  * those states' initial values.  For each mode (or only --mode N) it
@@ -89,6 +91,7 @@
 #include <string.h>
 
 #include "analysis.h"
+#include "plot.h"
 
 /* ---- The commands' options, as data --------------------------------------- */
 
@@ -120,6 +123,8 @@ static const option_spec options[] = {
     {"--points", O_POINTS, "N", "number of frequencies, log spaced (default 200)"},
     {"--at", O_AT, "W", "one frequency (rad/s)"},
     {"--csv", O_CSV, "FILE", "also write the sweep as CSV"},
+    {"--plot", O_PLOT, NULL, "with --csv: also draw it as a Bode plot, NAME.png and "
+     "NAME.svg (NAME: FILE less .csv)"},
     {"--steady", O_STEADY, NULL, "steady response to the model's own sine sources"},
     {"--at-state", O_OPPOINT, "STATE=VALUE,...", "linearize here instead of at the initial "
      "state (the other states keep theirs)"},
@@ -140,7 +145,7 @@ static const command_spec commands[] = {
     [C_TF] = {"tf", O_INPUT | O_OUTPUT | O_STATES | O_PARAM | O_OPPOINT | O_JSON | O_SCALE,
               O_INPUT | O_OUTPUT, "transfer function coefficients from U to each output"},
     [C_FREQRESP] = {"freqresp", O_INPUT | O_OUTPUT | O_STATES | O_PARAM | O_OPPOINT | O_JSON | O_FROM |
-                    O_TO | O_POINTS | O_AT | O_CSV | O_STEADY, O_OUTPUT,
+                    O_TO | O_POINTS | O_AT | O_CSV | O_PLOT | O_STEADY, O_OUTPUT,
                     "frequency response, or --steady: the response to the model's sines"},
 };
 
@@ -279,9 +284,12 @@ int analysis_parse(int command, int argc, char **argv, analysis_args *a)
     for (const option_spec *o = options; o->name; o++)
         if ((required & o->flag) && !(a->given & o->flag))
             return bs_cli_usage_error("%s needs %s %s", c->name, o->name, o->value);
-    if (a->steady && (a->given & (O_INPUT | O_FROM | O_TO | O_AT | O_POINTS | O_CSV)))
+    if (a->steady && (a->given & (O_INPUT | O_FROM | O_TO | O_AT | O_POINTS | O_CSV | O_PLOT)))
         return bs_cli_usage_error("freqresp --steady drives the model with its own sine "
-                                  "sources: drop --input, --from, --to, --points, --at, --csv");
+                                  "sources: drop --input, --from, --to, --points, --at, --csv, "
+                                  "--plot");
+    if ((a->given & O_PLOT) && !(a->given & O_CSV))
+        return bs_cli_usage_error("freqresp: --plot draws the --csv file: give --csv FILE too");
     if ((a->given & O_AT) && (a->given & (O_FROM | O_TO | O_POINTS)))
         return bs_cli_usage_error("freqresp: --at is one frequency; drop --from/--to/--points");
     if ((a->given & O_AT) && !(a->at >= 0))
@@ -758,6 +766,22 @@ static int steady(const analysis_args *a)
     return rc;
 }
 
+/* --plot: FILE.csv (or FILE) -> FILE.png and FILE.svg, as `blocksim plot`
+   would draw it.  0 or exit status 1 after a message. */
+static int plot_csv(const char *csv)
+{
+    char base[4096], err[1024];
+    size_t n = strlen(csv);
+    if (n > 4 && strcmp(csv + n - 4, ".csv") == 0)
+        n -= 4;
+    snprintf(base, sizeof base, "%.*s", (int)n, csv);
+    bs_plot_options o = bs_plot_defaults();
+    if (bs_plot_csv(csv, base, &o, err, sizeof err) == 0)
+        return 0;
+    fprintf(stderr, "blocksim: plot: %s\n", err);
+    return 1;
+}
+
 int bs_cmd_freqresp(int argc, char **argv)
 {
     analysis_args a;
@@ -880,6 +904,8 @@ done:
         fprintf(stderr, "blocksim: writing %s failed\n", a.csv);
         rc = 1;
     }
+    if (csv && rc == 0 && (a.given & O_PLOT))
+        rc = plot_csv(a.csv);
     free(h);
     free(last);
     bs_linear_free(l);

@@ -1,7 +1,8 @@
 /*
  * cmd_plot.c -- `blocksim plot CSV... [--out DIR] [--title T] [--size WxH]`:
- * draw CSV files written by earlier runs (scopes, PSDs) or by
- * `blocksim sweep --csv` as PNG and SVG pictures (see plot.h).
+ * draw CSV files written by earlier runs (scopes, PSDs), by
+ * `blocksim sweep --csv` or by `blocksim freqresp --csv` (a Bode plot) as
+ * PNG and SVG pictures (see plot.h).
  *
  * Each NAME.csv gives NAME.png and NAME.svg beside it, or in DIR with
  * --out (created if missing).  One line per file is printed: the pictures

@@ -17,7 +17,12 @@
  * Layout: a white page, black axes and text, a light grey grid, the
  * Tableau-10 colours for series.  The legend sits outside the plot box
  * on the right, sized from the longest label, so it never covers data.
- * Log axes (densities) clip to 12 decades below the largest value.
+ * Log axes (densities) clip to 12 decades below the largest value.  A
+ * frequency response is a Bode plot: magnitude (dB) over phase (degrees),
+ * the two panels sharing one log omega axis; the phase is ticked at
+ * multiples of 45 degrees (or 90, 180, ... so that at most six intervals
+ * show), and a log axis that would show fewer than two powers of ten is
+ * labelled at 1, 2, 5 (or every digit) times them instead.
  */
 #include <errno.h>
 #include <math.h>
@@ -149,6 +154,7 @@ typedef struct {
     int log_y;                 /* 1: log10 density axis                      */
     int log_x;                 /* 1: log10 x axis (a PSD over many decades)  */
     int markers;               /* 1: mark every point (few points: sweeps)   */
+    int phase_ticks;           /* 1: y in degrees, ticked at 45 * 2^k        */
     int x_numbers;             /* 1: label the x ticks (the bottom panel)    */
     series *s;                 /* n_series, owned                            */
     int n_series;
@@ -332,6 +338,53 @@ static int build_sweep(figure *fig, const table *t, char *err, size_t err_size)
     return 0;
 }
 
+/* Does the header read "omega_rad_s,f_hz" and then NAME_abs,NAME_db,
+   NAME_phase_deg for each output (blocksim freqresp --csv)? */
+static int is_freqresp(const table *t)
+{
+    if (t->cols < 5 || (t->cols - 2) % 3 != 0 || strcmp(t->names[0], "omega_rad_s") != 0 ||
+        strcmp(t->names[1], "f_hz") != 0)
+        return 0;
+    static const char *const suffix[3] = {"_abs", "_db", "_phase_deg"};
+    for (int c = 2; c < t->cols; c += 3) {
+        size_t stem = 0;
+        for (int k = 0; k < 3; k++) {
+            const char *name = t->names[c + k];
+            size_t n = strlen(name), m = strlen(suffix[k]);
+            if (n <= m || strcmp(name + n - m, suffix[k]) != 0)
+                return 0;
+            if (k == 0)
+                stem = n - m;
+            else if (n - m != stem || strncmp(name, t->names[c], stem) != 0)
+                return 0;      /* the three columns are of one output */
+        }
+    }
+    return 1;
+}
+
+/* A Bode plot: magnitude in dB above phase in degrees, against omega on a
+   log axis shared by both; one line per output, named in the legend. */
+static int build_freqresp(figure *fig, const table *t)
+{
+    panel *mag = add_panel(fig, "#gw (rad/s)", "magnitude (dB)");
+    panel *phase = add_panel(fig, "#gw (rad/s)", "phase (#[0x00b0])");
+    mag->log_x = phase->log_x = 1;
+    mag->x_numbers = 0;        /* the axis is shared: numbers below only */
+    phase->phase_ticks = 1;
+    mag->markers = phase->markers = t->rows <= 20;  /* a few points (or --at) */
+    for (int c = 2; c < t->cols; c += 3) {
+        char name[160], label[160];
+        snprintf(name, sizeof name, "%.*s", (int)(strlen(t->names[c]) - strlen("_abs")),
+                 t->names[c]);
+        plot_text(label, sizeof label, name);
+        if (add_series(mag, t, 0, c + 1, 0, 0, label) ||
+            add_series(phase, t, 0, c + 2, 0, 0, label))
+            return -1;
+    }
+    fig->legend_panels = 1;    /* the same lines below: one legend, on top */
+    return 0;
+}
+
 /* Decades spanned by the positive x of a panel (0 if none). */
 static double x_decades(const panel *p)
 {
@@ -374,6 +427,9 @@ static int build_figure(figure *fig, const table *t, const char *csv, const bs_p
         rc = build_columns(fig, t, 1, 2, "#gw (rad/s)", "PSD (unit#u2#d/Hz)", 1);
         if (rc == 0)
             fig->panels[0].log_x = x_decades(&fig->panels[0]) >= 2.0;
+    } else if (is_freqresp(t)) {
+        kind = "frequency response";
+        rc = build_freqresp(fig, t);
     } else if (strcmp(t->names[0], "t") == 0) {
         kind = "scope";
         rc = build_columns(fig, t, 0, 1, "t (s)", "value", 0);
@@ -583,6 +639,59 @@ static void decade_label(PLINT axis, PLFLT value, char *label, PLINT length, PLP
     snprintf(label, (size_t)length, "10#u%.0f#d", value);
 }
 
+/* Phase ticks: multiples of 45 degrees, doubled until at most six
+   intervals show; 0 (PLplot's choice) when fewer than two would.  *minor:
+   the intervals between ticks, so that minor ticks fall on 15 or 45 deg. */
+static double phase_step(double range, PLINT *minor)
+{
+    double step = 45;
+    while (range / step > 6)
+        step *= 2;
+    if (range / step < 2) {
+        *minor = 0;
+        return 0;
+    }
+    *minor = step == 45 ? 3 : step == 90 ? 2 : 4;
+    return step;
+}
+
+#define MAX_LOG_VALUES 40
+
+/* A log axis over [x0, x1] (log10) holding fewer than two powers of ten
+   shows at most one number: the values to label instead, 1, 2 and 5 times
+   the powers of ten, or when that gives fewer than three, the multiples
+   of the largest step 1, 2 or 5 times a power of ten that gives three or
+   more.  Returns how many (0: the axis has enough decades). */
+static int log_values(double x0, double x1, double *value)
+{
+    const double eps = 1e-9;
+    if (floor(x1 + eps) - ceil(x0 - eps) >= 1)
+        return 0;
+    static const int nice[] = {1, 2, 5};
+    int n = 0;
+    for (double e = floor(x0 - eps); e <= ceil(x1 + eps); e++)
+        for (int d = 0; d < 3 && n < MAX_LOG_VALUES; d++) {
+            double v = nice[d] * pow(10, e);
+            if (log10(v) >= x0 - eps && log10(v) <= x1 + eps)
+                value[n++] = v;
+        }
+    if (n >= 3)
+        return n;
+    double lo = pow(10, x0), hi = pow(10, x1);
+    for (double e = floor(x1); e > x1 - 12; e--)    /* steps from large to small */
+        for (int d = 2; d >= 0; d--) {
+            double step = nice[d] * pow(10, e);
+            double first = ceil(lo / step * (1 - eps)), last = floor(hi / step * (1 + eps));
+            if (last - first + 1 < 3)
+                continue;
+            n = 0;
+            for (double k = first; k <= last && n < MAX_LOG_VALUES; k++)
+                value[n++] = k * step;
+            return n;
+        }
+    return n;
+}
+
 static void draw_panel(const figure *fig, int index, double vx0, double vx1, double vy0,
                        double vy1)
 {
@@ -594,19 +703,33 @@ static void draw_panel(const figure *fig, int index, double vx0, double vx1, dou
        crowds, so such an axis is drawn linear in log10 y, labelled 10^n
        every few decades by decade_label */
     double ytick = p->log_y && w.y1 - w.y0 > 7 ? ceil((w.y1 - w.y0) / 6) : 0;
+    PLINT yminor = (PLINT)ytick;
+    if (p->phase_ticks)
+        ytick = phase_step(w.y1 - w.y0, &yminor);
+    double xvalue[MAX_LOG_VALUES];
+    int n_xvalues = p->log_x && !w.empty ? log_values(w.x0, w.x1, xvalue) : 0;
     const char *ybox = !p->log_y ? "bcnstv" : ytick > 0 ? "bcnstvo" : "bcnstlv";
-    const char *xbox = p->log_x ? (p->x_numbers ? "bcnstl" : "bcstl")
-                                : (p->x_numbers ? "bcnst" : "bcst");
+    /* decades from 0.01 to 10000 read best as plain numbers: 1, 10, 100 */
+    int fixed = w.x0 > -2.001 && w.x1 < 4.001;
+    const char *xbox = !p->log_x ? (p->x_numbers ? "bcnst" : "bcst")
+                       : !p->x_numbers || n_xvalues ? "bcstl" : fixed ? "bcfnstl" : "bcnstl";
     plcol0(COLOR_GRID);
     plwidth(0.5);
     plbox(p->log_x ? "gl" : "g", 0, 0, p->log_y && !ytick ? "gl" : "g", ytick, 0);
+    for (int i = 0; i < n_xvalues; i++)
+        pljoin(log10(xvalue[i]), w.y0, log10(xvalue[i]), w.y1);
     for (int i = 0; i < p->n_series; i++)
         draw_series(p, &w, &p->s[i], i);
     plcol0(COLOR_INK);
     plwidth(1.0);
     plslabelfunc(decade_label, NULL);
-    plbox(xbox, 0, 0, ybox, ytick, (PLINT)ytick);
+    plbox(xbox, 0, 0, ybox, ytick, yminor);
     plslabelfunc(NULL, NULL);
+    for (int i = 0; p->x_numbers && i < n_xvalues; i++) {
+        char number[32];
+        snprintf(number, sizeof number, "%g", xvalue[i]);
+        plmtex("b", 1.5, (log10(xvalue[i]) - w.x0) / (w.x1 - w.x0), 0.5, number);
+    }
     plmtex("l", 5.2, 0.5, 0.5, p->ylabel);
     if (p->heading[0])
         plmtex("t", 0.8, 0.0, 0.0, p->heading);

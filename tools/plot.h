@@ -8,6 +8,9 @@
  *                                           log density axis
  *   sweep   "index,variants,...,status"     one panel per metric against
  *                                           the first swept parameter
+ *   frequency response  "omega_rad_s,f_hz", then NAME_abs,NAME_db,
+ *           NAME_phase_deg per output       a Bode plot: dB above degrees,
+ *                                           one log omega axis (rad/s)
  *   other   first column x, the others as lines
  * PLplot runs in-process, one stream per picture, silent on success.
  */
