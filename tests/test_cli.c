@@ -130,7 +130,7 @@ void test_cli_interrupt(void)
     char path[1200];
     snprintf(path, sizeof path, "%s/sc.partial.csv", out);
     bs_csv *c = bs_csv_read(path);
-    CHECK(bs_csv_rows(c) > 10);
+    CHECK(bs_csv_rows(c) >= 1); /* a loaded machine may not get far in 0.4 s */
     /* the last row is whole: t on the grid and x = (1 - cos 3t)/3 */
     int last = bs_csv_rows(c) - 1;
     double t = bs_csv_get(c, last, 0);

@@ -313,12 +313,14 @@ static void print_stats(FILE *f, const bs_solver_stats *st)
 
 static int cmd_run(const options *o)
 {
-    bs_model *m = bs_cli_load(o->model, o->ov, o->n_ov);
-    if (!m)
-        return 2;
+    /* Ctrl-C from here on stops the run at its next output time, keeping
+       what it has; one during loading stops it before the first step */
     struct sigaction sa = {0};
     sa.sa_handler = on_sigint;
     sigaction(SIGINT, &sa, NULL);
+    bs_model *m = bs_cli_load(o->model, o->ov, o->n_ov);
+    if (!m)
+        return 2;
     bs_run_options opt = bs_run_defaults();
     opt.stop_time = o->stop_time;
     opt.out_dir = o->out_dir;
