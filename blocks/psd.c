@@ -209,11 +209,16 @@ static int init(bs_ctx *c)
                               "from %g to %g): it can only zero-pad", nfft, length, start, stop);
     if (nfft > INT_MAX)
         return bs_block_error(c, "a transform of %ld samples is too long", nfft);
-    double bytes = (double)capacity * c->uw[0] * sizeof(double);
-    if (bytes > 2.0 * (1 << 30)) /* as the scope: a mistake, not a recording */
-        return bs_block_error(c, "would hold %ld samples of %d signals (%.1f GiB): lower "
-                              "sample_rate or shorten the record", capacity, c->uw[0],
-                              bytes / (1 << 30));
+    /* every buffer below: samples, the transform's input, window, output
+       (complex) and one density per signal -- as the scope, a mistake
+       rather than a recording when it passes 2 GiB */
+    double array = method == M_PERIODOGRAM && capacity > nfft ? capacity : nfft;
+    double bytes = ((double)capacity * c->uw[0] + 2 * array +
+                    (array / 2 + 1) * (2 + c->uw[0])) * sizeof(double);
+    if (bytes > 2.0 * (1 << 30))
+        return bs_block_error(c, "would need %.1f GiB for %ld samples of %d signals: lower "
+                              "sample_rate or shorten the record", bytes / (1 << 30), capacity,
+                              c->uw[0]);
 
     psd *d = calloc(1, sizeof *d);
     if (!d)
@@ -247,7 +252,7 @@ static int init(bs_ctx *c)
                    : snprintf(d->file, sizeof d->file, "%s.csv", bs_block_name(c));
     if (len < 0 || len >= (int)sizeof d->file)
         return fail(c, "output file name is too long");
-    return 0;
+    return bs_file_claim(c, d->file);
 }
 
 static void sample(bs_ctx *c)

@@ -115,15 +115,38 @@ static int signal_label(const bs_ctx *c, int k, char *buf, size_t size);
 
 /* Each signal's label names a CSV column and a result: two alike would
    make both ambiguous (the same driver on two ports, or labels: [x, x]). */
+typedef struct {
+    char text[LABEL_SIZE];
+    int index;                 /* 0-based signal number                     */
+} named_signal;
+
+static int by_text(const void *a, const void *b)
+{
+    const named_signal *x = a, *y = b;
+    int c = strcmp(x->text, y->text);
+    return c ? c : x->index - y->index;
+}
+
 static int check_labels_unique(bs_ctx *c)
 {
-    char a[LABEL_SIZE], b[LABEL_SIZE];
-    for (int i = 0; signal_label(c, i, a, sizeof a) == 0; i++)
-        for (int j = i + 1; signal_label(c, j, b, sizeof b) == 0; j++)
-            if (strcmp(a, b) == 0)
-                return bs_block_error(c, "signals %d and %d are both called '%s': give the "
-                                      "scope labels", i + 1, j + 1, a);
-    return 0;
+    int n = 0;
+    for (int i = 0; i < c->n_in; i++)
+        n += c->uw[i];
+    named_signal *all = malloc(((size_t)n + 1) * sizeof *all);
+    if (!all)
+        return bs_block_error(c, "out of memory");
+    for (int k = 0; k < n; k++) {
+        signal_label(c, k, all[k].text, sizeof all[k].text);
+        all[k].index = k;
+    }
+    qsort(all, (size_t)n, sizeof *all, by_text); /* alike labels end up side by side */
+    int rc = 0;
+    for (int k = 1; k < n && !rc; k++)
+        if (strcmp(all[k - 1].text, all[k].text) == 0)
+            rc = bs_block_error(c, "signals %d and %d are both called '%s': give the scope "
+                                "labels", all[k - 1].index + 1, all[k].index + 1, all[k].text);
+    free(all);
+    return rc;
 }
 
 static int init(bs_ctx *c)
@@ -159,7 +182,7 @@ static int init(bs_ctx *c)
         release(c);
         return bs_block_error(c, "output file name is too long");
     }
-    return 0;
+    return bs_file_claim(c, d->file);
 }
 
 static void sample(bs_ctx *c)

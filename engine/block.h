@@ -168,6 +168,10 @@ void bs_block_warning(bs_ctx *c, const char *fmt, ...) __attribute__((format(pri
    complete, removing any stale complete file of that name).  A file never
    committed is removed.  Both return 0 or -1 (with the error recorded). */
 typedef struct bs_file bs_file;
+/* Claim NAME for this block in init, so that two sinks asking for one file
+   (or a name that is not a plain file name) are refused before anything
+   runs.  0, or -1 with the error recorded. */
+int bs_file_claim(bs_ctx *c, const char *name);
 bs_file *bs_file_open(bs_ctx *c, const char *name);
 FILE *bs_file_stream(bs_file *f);
 int bs_file_commit(bs_ctx *c, bs_file *f);

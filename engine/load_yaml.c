@@ -135,7 +135,8 @@ static yaml_node_t *section(yaml_document_t *d, yaml_node_t *root, const char *k
     yaml_node_t *n = bs_yaml_node(d, bs_yaml_lookup(d, root, key));
     const char *s = bs_yaml_scalar(n);
     if (s && n->data.scalar.style == YAML_PLAIN_SCALAR_STYLE &&
-        (!*s || strcmp(s, "~") == 0 || strcmp(s, "null") == 0))
+        (!*s || !strcmp(s, "~") || !strcmp(s, "null") || !strcmp(s, "Null") ||
+         !strcmp(s, "NULL")))
         return NULL;
     return n;
 }
@@ -538,7 +539,8 @@ int bs_load_yaml(bs_model *m, const bs_override *ov, int n_ov, bs_error *err)
         yaml_document_t next;
         if (rc == 0 && yaml_parser_load(&parser, &next)) {
             yaml_node_t *root = yaml_document_get_root_node(&next);
-            if (root)
+            const char *text = bs_yaml_scalar(root);
+            if (root && !(text && !*text)) /* a trailing "---" alone is empty: fine */
                 rc = bs_yaml_error(m, root, err, "a model file holds one YAML document; "
                                    "this is a second one");
             yaml_document_delete(&next);

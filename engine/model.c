@@ -196,6 +196,7 @@ void bs_model_free(bs_model *m)
         free(m->wires[i].to_port);
     }
     free(m->wires);
+    bs_file_claims_clear(m);
     free(m->order);
     free(m->signals);
     free(m->warnings);

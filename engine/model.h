@@ -83,6 +83,9 @@ struct bs_model {
     const char *out_dir;       /* where sinks write                          */
     double run_t1;             /* stop time of this run                      */
     int partial;               /* the run did not complete                   */
+    char **claims;             /* output file names claimed in this run      */
+    const char **claimed_by;   /* ... and by which block                     */
+    int n_claims;
     bs_error *run_error;       /* where block errors go during a run        */
 };
 
@@ -126,6 +129,7 @@ bs_results *bs_results_new(void);
 int bs_results_add(bs_results *r, const char *block, const char *type,
                    const char *signal, const char *key, double value);
 int bs_results_add_file(bs_results *r, const char *block, const char *path);
+void bs_file_claims_clear(bs_model *m);
 void bs_results_set_status(bs_results *r, int partial, double t_end,
                            const bs_solver_stats *st);
 

@@ -275,25 +275,62 @@ static char *join(const char *dir, const char *name)
 
 static char *partial_name(const char *name);
 
+static int plain_name(const char *name)
+{
+    return *name && !strchr(name, '/') && strcmp(name, ".") != 0 && strcmp(name, "..") != 0;
+}
+
+void bs_file_claims_clear(bs_model *m)
+{
+    for (int i = 0; i < m->n_claims; i++)
+        free(m->claims[i]);
+    free(m->claims);
+    free(m->claimed_by);
+    m->claims = NULL;
+    m->claimed_by = NULL;
+    m->n_claims = 0;
+}
+
+int bs_file_claim(bs_ctx *c, const char *name)
+{
+    bs_model *m = c->block->model;
+    if (!plain_name(name))
+        return bs_block_error(c, "output file name '%s' must be a plain file name", name);
+    char *partial = partial_name(name);
+    if (!partial)
+        return io_error(c, "out of memory");
+    for (int i = 0; i < m->n_claims; i++) { /* NAME and NAME.partial.ext collide too */
+        char *other = partial_name(m->claims[i]);
+        int same = !strcmp(m->claims[i], name) || !strcmp(m->claims[i], partial) ||
+                   (other && !strcmp(other, name));
+        free(other);
+        if (same) {
+            free(partial);
+            return bs_block_error(c, "output file '%s' is also written by block '%s': give "
+                                  "one of them another file name", name, m->claimed_by[i]);
+        }
+    }
+    free(partial);
+    char **names = realloc(m->claims, ((size_t)m->n_claims + 1) * sizeof *names);
+    if (names)
+        m->claims = names;
+    const char **by = realloc(m->claimed_by, ((size_t)m->n_claims + 1) * sizeof *by);
+    if (by)
+        m->claimed_by = by;
+    char *copy = names && by ? strdup(name) : NULL;
+    if (!copy)
+        return io_error(c, "out of memory");
+    m->claims[m->n_claims] = copy;
+    m->claimed_by[m->n_claims++] = c->block->name;
+    return 0;
+}
+
 bs_file *bs_file_open(bs_ctx *c, const char *name)
 {
     const bs_model *m = c->block->model;
-    if (strchr(name, '/') || !*name || strcmp(name, ".") == 0 || strcmp(name, "..") == 0) {
+    if (!plain_name(name)) {
         bs_block_error(c, "output file name '%s' must be a plain file name", name);
         return NULL;
-    }
-    /* two sinks writing one file would silently keep only the last */
-    for (int i = 0; m->results && i < m->results->n_files; i++) {
-        const char *path = m->results->files[i].path, *slash = strrchr(path, '/');
-        const char *base = slash ? slash + 1 : path;
-        char *pname = partial_name(name);
-        int same = strcmp(base, name) == 0 || (pname && strcmp(base, pname) == 0);
-        free(pname);
-        if (same) {
-            bs_block_error(c, "output file '%s' is already written by block '%s': give one "
-                           "of them another file name", name, m->results->files[i].block);
-            return NULL;
-        }
     }
     bs_file *f = calloc(1, sizeof *f);
     if (!f) {

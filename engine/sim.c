@@ -60,6 +60,7 @@ typedef struct {
     const double *bound_x;    /* the arrays the blocks' x/dx point into now  */
     double *bound_dx;
     double t0, t1;
+    const bs_block *culprit;  /* made the first non-finite derivative, if any */
 } bs_run;
 
 /* Point every stateful block's x/dx into the arrays the solver handed us;
@@ -85,6 +86,36 @@ static void call_all(const bs_call *calls, int n, double t)
     }
 }
 
+/* Is any element of input p of block b NaN or infinite? */
+static int input_nonfinite(const bs_block *b, int p)
+{
+    for (int e = 0; e < b->in_width[p]; e++)
+        if (!isfinite(b->u_ptr[p][e]))
+            return 1;
+    return 0;
+}
+
+/* The derivative of state k is not finite: walk back from its block along
+   inputs that are not finite to the first block whose inputs are all
+   finite -- the one that made the bad value.  Rare path: the run is over. */
+static const bs_block *blame(const bs_run *r, int k)
+{
+    const bs_model *m = r->m;
+    const bs_block *b = NULL;
+    for (int i = 0; i < r->n_stateful && !b; i++)
+        if (k >= r->stateful[i]->x_offset && k < r->stateful[i]->x_offset + r->stateful[i]->nx)
+            b = r->stateful[i];
+    for (int hops = 0; b && hops < m->n_blocks; hops++) {
+        int p = 0;
+        while (p < b->n_in && !input_nonfinite(b, p))
+            p++;
+        if (p == b->n_in)
+            return b;
+        b = &m->blocks[b->driver[p].block];
+    }
+    return b;
+}
+
 static int rhs(double t, const double *x, double *dx, void *user)
 {
     bs_run *r = user;
@@ -94,31 +125,12 @@ static int rhs(double t, const double *x, double *dx, void *user)
     double sum = 0; /* one pass: NaN or infinity anywhere makes it non-finite */
     for (int i = 0; i < r->m->nx; i++)
         sum += dx[i] * 0.0;
-    return sum == 0.0 ? 0 : 1; /* > 0: CVODE retries with a smaller step */
-}
-
-/* After the solver gave up: the first block, in schedule order, whose
-   output is not finite at (t, x) -- or else whose derivatives are not. */
-static const bs_block *find_nonfinite(bs_run *r, double t, const double *x)
-{
-    bind(r, x, r->scratch_dx);
-    call_all(r->out, r->n_out, t);
-    call_all(r->deriv, r->n_deriv, t);
-    const bs_model *m = r->m;
-    for (int k = 0; k < m->n_blocks; k++) { /* outputs first: the source of it */
-        const bs_block *b = &m->blocks[m->order[k]];
-        for (int p = 0; p < b->n_out; p++)
-            for (int e = 0; e < b->out_width[p]; e++)
-                if (!isfinite(b->y_ptr[p][e]))
-                    return b;
-    }
-    for (int k = 0; k < m->n_blocks; k++) {
-        const bs_block *b = &m->blocks[m->order[k]];
-        for (int e = 0; e < b->nx; e++)
-            if (!isfinite(b->ctx.dx[e]))
-                return b;
-    }
-    return NULL;
+    if (sum == 0.0)
+        return 0;
+    for (int i = 0; i < r->m->nx && !r->culprit; i++)
+        if (!isfinite(dx[i]))
+            r->culprit = blame(r, i);
+    return 1; /* > 0: CVODE retries with a smaller step, then gives up */
 }
 
 /* ---- Setting up a run ------------------------------------------------------ */
@@ -162,7 +174,10 @@ static int build_cone(bs_run *r, int clock, char *mark, int *stack)
         }
     }
     bs_clock *c = &r->clocks[clock];
-    c->cone = malloc(((size_t)r->n_out + 1) * sizeof *c->cone);
+    int size = 1;
+    for (int i = 0; i < r->n_out; i++)
+        size += mark[r->out[i].ctx->block - m->blocks];
+    c->cone = malloc((size_t)size * sizeof *c->cone);
     if (!c->cone)
         return -1;
     for (int i = 0; i < r->n_out; i++)
@@ -336,13 +351,11 @@ static int integrate(bs_run *r, const bs_run_options *opt, double *t_end, bs_sol
             target = next_event;
         if (*solver) {
             if ((rc = bs_solver_advance(*solver, target, fmin(next_event, r->t1), err)) != 0) {
-                const bs_block *bad = find_nonfinite(r, bs_solver_time(*solver),
-                                                     bs_solver_state(*solver));
                 size_t len = strlen(err->message);
-                if (bad && len < sizeof err->message)
+                if (r->culprit && len < sizeof err->message)
                     snprintf(err->message + len, sizeof err->message - len,
-                             "; block '%s' gives a value that is not a finite number there",
-                             bad->name);
+                             "; block '%s' gives a value that is not a finite number",
+                             r->culprit->name);
                 break;
             }
             x = bs_solver_state(*solver);
@@ -369,17 +382,9 @@ static int integrate(bs_run *r, const bs_run_options *opt, double *t_end, bs_sol
     return rc;
 }
 
-int bs_model_run(bs_model *m, const bs_run_options *opt, bs_results **results, bs_error *err)
+/* What must hold before anything runs: a stop time, an output directory. */
+static int run_checks(bs_model *m, bs_error *err)
 {
-    bs_error_clear(err);
-    *results = bs_results_new();
-    if (!*results)
-        return bs_error_set(err, BS_E_NOMEM, m->path, 0, 0, "out of memory");
-    m->results = *results;
-    m->out_dir = opt->out_dir ? opt->out_dir : ".";
-    m->run_t1 = isnan(opt->stop_time) ? m->sim.t1 : opt->stop_time;
-    m->partial = 0;
-    m->run_error = err;
     if (!(m->run_t1 > m->sim.t0) || !isfinite(m->run_t1 - m->sim.t0))
         return bs_error_set(err, BS_E_MODEL, m->path, 0, 0,
                             "--stop-time %g is not a finite time after the start time %g",
@@ -393,13 +398,32 @@ int bs_model_run(bs_model *m, const bs_run_options *opt, bs_results **results, b
     if (bs_mkdir_p(m->out_dir))
         return bs_error_set(err, BS_E_IO, m->path, 0, 0, "cannot create output directory '%s'",
                             m->out_dir);
+    return 0;
+}
+
+int bs_model_run(bs_model *m, const bs_run_options *opt, bs_results **results, bs_error *err)
+{
+    bs_error_clear(err);
+    *results = bs_results_new();
+    if (!*results)
+        return bs_error_set(err, BS_E_NOMEM, m->path, 0, 0, "out of memory");
+    bs_solver_stats none = {0};
+    bs_results_set_status(*results, 1, m->sim.t0, &none); /* until it has run */
+    m->out_dir = opt->out_dir ? opt->out_dir : ".";
+    m->run_t1 = isnan(opt->stop_time) ? m->sim.t1 : opt->stop_time;
+    m->partial = 0;
+    int rc = run_checks(m, err);
+    if (rc)
+        return rc;
+    m->results = *results;
+    m->run_error = err;
 
     bs_run r = {0};
     r.t0 = m->sim.t0;
     r.t1 = m->run_t1;
     bs_solver *solver = NULL;
     double t_end = r.t0;
-    int rc = run_prepare(&r, m, err);
+    rc = run_prepare(&r, m, err);
     if (rc == 0)
         rc = bs_blocks_init(m, r.x, r.scratch_dx, r.t0, 1, err);
     int started = rc == 0; /* a block refused to start: nothing ran, touch no file */
@@ -422,6 +446,7 @@ int bs_model_run(bs_model *m, const bs_run_options *opt, bs_results **results, b
     st.t_reached = t_end;
     bs_results_set_status(*results, m->partial, t_end, &st);
     bs_blocks_release(m);
+    bs_file_claims_clear(m);
     bs_solver_free(solver);
     run_free(&r);
     m->run_error = NULL;

@@ -165,10 +165,6 @@ const double *bs_solver_state(const bs_solver *s)
     return N_VGetArrayPointer(s->y);
 }
 
-double bs_solver_time(const bs_solver *s)
-{
-    return s->t;
-}
 
 int bs_solver_restart(bs_solver *s, double t, const double *x, bs_error *err)
 {

@@ -29,7 +29,6 @@ void bs_solver_free(bs_solver *s);
    BS_E_SOLVER with the time reached and CVODE's flag name in *err. */
 int bs_solver_advance(bs_solver *s, double tout, double tstop, bs_error *err);
 const double *bs_solver_state(const bs_solver *s);
-double bs_solver_time(const bs_solver *s);             /* time reached */
 /* Restart at (t, x) after a discontinuity. */
 int bs_solver_restart(bs_solver *s, double t, const double *x, bs_error *err);
 void bs_solver_get_stats(const bs_solver *s, bs_solver_stats *st);

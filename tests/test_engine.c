@@ -129,21 +129,28 @@ void test_engine_init_failure_keeps_files(void)
     bs_model_free(m);
 }
 
-/* Two sinks naming one file is an error, not a silent overwrite. */
+/* Two sinks naming one file is an error before anything runs, not a
+   silent overwrite: nothing is written. */
 void test_engine_same_file(void)
 {
-    bs_results *r = NULL;
-    CHECK(bs_test_run("tests/models/engine_samefile.yaml", NULL, "same", &r) == BS_E_MODEL);
-    bs_csv *c = bs_csv_read(bs_test_out("same", "same.csv"));
-    CHECK(bs_csv_col(c, "c") == 1 && bs_csv_rows(c) == 11); /* block a's, whole */
-    bs_csv_free(c);
-    bs_results_free(r);
-    /* nor may two columns of one file share a name */
-    bs_error err;
-    bs_model *m = bs_test_load("tests/models/engine_duplabel.yaml");
+    bs_model *m = bs_test_load("tests/models/engine_samefile.yaml");
     if (!m)
         return;
-    bs_run_options opt = bs_test_options("duplabel");
+    bs_run_options opt = bs_test_options("same");
+    bs_results *r = NULL;
+    bs_error err;
+    CHECK(bs_model_run(m, &opt, &r, &err) == BS_E_MODEL);
+    CHECK_STR(err.message, "block 'b' (scope): output file 'same.csv' is also written by block "
+                           "'a': give one of them another file name");
+    CHECK(r && bs_results_partial(r) && bs_results_t_end(r) == 0);
+    CHECK(access(bs_test_out("same", "same.csv"), F_OK) != 0);
+    bs_results_free(r);
+    bs_model_free(m);
+    /* nor may two columns of one file share a name */
+    m = bs_test_load("tests/models/engine_duplabel.yaml");
+    if (!m)
+        return;
+    opt = bs_test_options("duplabel");
     r = NULL;
     CHECK(bs_model_run(m, &opt, &r, &err) == BS_E_MODEL);
     CHECK_STR(err.message, "block 'sc' (scope): signals 1 and 2 are both called 'c': give the "
