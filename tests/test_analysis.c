@@ -69,30 +69,6 @@ static const struct {
 
 /* ---- Helpers ----------------------------------------------------------------- */
 
-/* Load srcdir/path with "name=value" overrides (NULL-terminated, or NULL). */
-static bs_model *load(const char *path, const char *const *overrides)
-{
-    char full[1024], texts[16][128];
-    bs_override ov[16];
-    int n = 0;
-    snprintf(full, sizeof full, "%s/%s", bs_test_srcdir, path);
-    for (; overrides && overrides[n] && n < 16; n++) {
-        snprintf(texts[n], sizeof texts[n], "%s", overrides[n]);
-        char *eq = strchr(texts[n], '=');
-        *eq = 0;
-        ov[n].name = texts[n];
-        ov[n].value = eq + 1;
-    }
-    bs_error err;
-    bs_model *m = bs_model_load(full, ov, n, &err);
-    if (!m) {
-        char msg[2048];
-        bs_error_format(&err, msg, sizeof msg);
-        bs_test_fail(__FILE__, __LINE__, "loading %s: %s", path, msg);
-    }
-    return m;
-}
-
 /* The states of a suspension part: PREFIX_xdot, _x, _thetadot, _theta. */
 static void part_states(const char *prefix, char names[4][64], const char *list[4])
 {
@@ -140,7 +116,7 @@ static int state(const bs_linear *l, const char *prefix, const char *suffix)
 
 void test_analysis_linearize(void)
 {
-    bs_model *m = load("tests/models/analysis_road.yaml", NULL);
+    bs_model *m = bs_test_load("tests/models/analysis_road.yaml", NULL);
     const char *in[] = {"fig11_y1", "fig11_y2dot"}, *out[] = {"fig11_x", "split"};
     bs_linear *l = m ? linear(m, in, 2, out, 2, NULL) : NULL;
     if (!l) {
@@ -170,7 +146,7 @@ void test_analysis_linearize(void)
     bs_model_free(m);
 
     /* the states of wide blocks are named [k]; the clock is frozen at t0 */
-    m = load("tests/models/analysis_blocks.yaml", NULL);
+    m = bs_test_load("tests/models/analysis_blocks.yaml", NULL);
     const char *in2[] = {"u"}, *out2[] = {"g"};
     l = m ? linear(m, in2, 1, out2, 1, NULL) : NULL;
     if (l) {
@@ -185,7 +161,7 @@ void test_analysis_linearize(void)
 
 void test_analysis_keep_states(void)
 {
-    bs_model *m = load("models/suspension.yaml", NULL);
+    bs_model *m = bs_test_load("models/suspension.yaml", NULL);
     if (!m)
         return;
     bs_linear *l = linear(m, NULL, 0, NULL, 0, NULL);
@@ -215,7 +191,7 @@ void test_analysis_keep_states(void)
 void test_analysis_modes(void)
 {
     for (int f = 0; f < 2; f++) {
-        bs_model *m = load(models[f].path, NULL);
+        bs_model *m = bs_test_load(models[f].path, NULL);
         bs_linear *l = m ? linear(m, NULL, 0, NULL, 0, models[f].free_part) : NULL;
         bs_modes *md = NULL;
         bs_error err;
@@ -250,7 +226,7 @@ void test_analysis_partd(void)
 {
     static const char *const partd[] = {"x0=0.014", "theta0=0.05", NULL};
     for (int f = 0; f < 2; f++) {
-        bs_model *m = load(models[f].path, partd);
+        bs_model *m = bs_test_load(models[f].path, partd);
         bs_linear *l = m ? linear(m, NULL, 0, NULL, 0, models[f].free_part) : NULL;
         bs_modes *md = NULL;
         bs_error err;
@@ -284,7 +260,7 @@ void test_analysis_partd(void)
 void test_analysis_tf(void)
 {
     for (int f = 0; f < 2; f++) {
-        bs_model *m = load(models[f].path, NULL);
+        bs_model *m = bs_test_load(models[f].path, NULL);
         for (int wheel = 0; m && wheel < 2; wheel++) {
             char y[64], ydot[64], out_x[64], out_theta[64];
             snprintf(y, sizeof y, "%s_y%d", models[f].road_part, wheel + 1);
@@ -329,7 +305,7 @@ void test_analysis_tf_blocks(void)
         {"u*s^2", "g", 4, {2, 3, 0, 0}, 3, {1, 0.5, 4}},  /* s^2 times G         */
         {"u", "both", 2, {2, 3}, 3, {1, 0.5, 4}},         /* only u reaches it   */
     };
-    bs_model *m = load("tests/models/analysis_blocks.yaml", NULL);
+    bs_model *m = bs_test_load("tests/models/analysis_blocks.yaml", NULL);
     for (size_t c = 0; m && c < sizeof cases / sizeof cases[0]; c++) {
         const char *in[] = {cases[c].input}, *out[] = {cases[c].output};
         bs_linear *l = linear(m, in, 1, out, 1, NULL);
@@ -354,7 +330,7 @@ void test_analysis_tf_blocks(void)
 /* G(j w) from complex solves agrees with num(j w) / den(j w). */
 void test_analysis_freqresp(void)
 {
-    bs_model *m = load("tests/models/analysis_road.yaml", NULL);
+    bs_model *m = bs_test_load("tests/models/analysis_road.yaml", NULL);
     const char *in[] = {"fig11_y1", "fig11_y1dot*s"}, *out[] = {"fig11_theta"};
     bs_linear *l = m ? linear(m, in, 2, out, 1, NULL) : NULL;
     double *num = NULL, *den = NULL;
@@ -401,7 +377,7 @@ void test_analysis_steady(void)
             const char *road[] = {"fig11_x", "fig11_theta"};
             const char *const *out = f == 0 ? both : road;
             int n_out = f == 0 ? 4 : 2;
-            bs_model *m = load(models[f].path, ov);
+            bs_model *m = bs_test_load(models[f].path, ov);
             bs_phasor *src = NULL;
             int n_src = 0;
             bs_error err;
@@ -429,7 +405,7 @@ void test_analysis_steady(void)
 
 void test_analysis_nonlinear(void)
 {
-    bs_model *m = load("tests/models/analysis_nonlinear.yaml", NULL);
+    bs_model *m = bs_test_load("tests/models/analysis_nonlinear.yaml", NULL);
     const char *in[] = {"w"}, *out[] = {"sq"};
     bs_linear *l = m ? linear(m, in, 1, out, 1, NULL) : NULL;
     if (l) {

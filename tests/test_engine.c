@@ -20,7 +20,7 @@ static double damped(double t)
    nothing is a warning, not an error. */
 void test_engine_schedule_order(void)
 {
-    bs_model *m = bs_test_load("tests/models/engine_reverse.yaml");
+    bs_model *m = bs_test_load("tests/models/engine_reverse.yaml", NULL);
     if (!m)
         return;
     CHECK(bs_model_warning_count(m) == 1);
@@ -59,7 +59,7 @@ void test_engine_adams(void)
 void test_engine_stop_time_and_rerun(void)
 {
     bs_error err;
-    bs_model *m = bs_test_load("models/example.yaml");
+    bs_model *m = bs_test_load("models/example.yaml", NULL);
     if (!m)
         return;
     bs_run_options opt = bs_test_options("rerun");
@@ -117,7 +117,7 @@ void test_engine_init_failure_keeps_files(void)
     CHECK(access(bs_test_out("keep", "scope.partial.csv"), F_OK) != 0);
     /* and a scope too big to hold is refused the same way, without a leak */
     bs_error err;
-    bs_model *m = bs_test_load("tests/models/engine_long.yaml");
+    bs_model *m = bs_test_load("tests/models/engine_long.yaml", NULL);
     if (!m)
         return;
     bs_run_options opt = bs_test_options("huge");
@@ -133,7 +133,7 @@ void test_engine_init_failure_keeps_files(void)
    silent overwrite: nothing is written. */
 void test_engine_same_file(void)
 {
-    bs_model *m = bs_test_load("tests/models/engine_samefile.yaml");
+    bs_model *m = bs_test_load("tests/models/engine_samefile.yaml", NULL);
     if (!m)
         return;
     bs_run_options opt = bs_test_options("same");
@@ -147,7 +147,7 @@ void test_engine_same_file(void)
     bs_results_free(r);
     bs_model_free(m);
     /* nor may two columns of one file share a name */
-    m = bs_test_load("tests/models/engine_duplabel.yaml");
+    m = bs_test_load("tests/models/engine_duplabel.yaml", NULL);
     if (!m)
         return;
     opt = bs_test_options("duplabel");
@@ -181,7 +181,7 @@ void test_engine_stop_off_grid(void)
 void test_engine_not_a_number(void)
 {
     bs_error err;
-    bs_model *m = bs_test_load("tests/models/engine_nan.yaml");
+    bs_model *m = bs_test_load("tests/models/engine_nan.yaml", NULL);
     if (!m)
         return;
     bs_run_options opt = bs_test_options("nan");

@@ -226,20 +226,6 @@ static const bs_value *param(const bs_model *m, const char *name, int index)
     return &m->blocks[b].params[index];
 }
 
-static bs_model *load(const bs_override *ov, int n)
-{
-    char path[1024];
-    snprintf(path, sizeof path, "%s/%s", bs_test_srcdir, MODEL);
-    bs_error err;
-    bs_model *m = bs_model_load(path, ov, n, &err);
-    if (!m) {
-        char msg[2048];
-        bs_error_format(&err, msg, sizeof msg);
-        bs_test_fail(__FILE__, __LINE__, "%s", msg);
-    }
-    return m;
-}
-
 /* Cramer's rule written as polynomials in s of the parameters: at the
    paper's values the coefficients are the reference's, exactly (all are
    integers well below 2^53).  With -p c1=1000 they follow: den's s^3
@@ -247,7 +233,7 @@ static bs_model *load(const bs_override *ov, int n)
    coefficient J c1 = 2.5e6, and the slider gain fig11_c1 reads 1000. */
 void test_suspension_transfer_functions(void)
 {
-    bs_model *m = load(NULL, 0);
+    bs_model *m = bs_test_load(MODEL, NULL);
     if (!m)
         return;
     for (size_t t = 0; t < sizeof num_ref / sizeof num_ref[0]; t++) {
@@ -264,8 +250,8 @@ void test_suspension_transfer_functions(void)
     }
     bs_model_free(m);
 
-    const bs_override soft[] = {{"c1", "1000"}};
-    m = load(soft, 1);
+    const char *const soft[] = {"c1=1000", NULL};
+    m = bs_test_load(MODEL, soft);
     if (!m)
         return;
     const bs_value *num = param(m, "fig8_X_Y1", 0);

@@ -11,33 +11,14 @@
 int bs_test_run(const char *model, const char *const *overrides, const char *tag,
                 bs_results **res)
 {
-    char path[1024], out[1024];
-    snprintf(path, sizeof path, "%s/%s", bs_test_srcdir, model);
+    char out[1024];
     snprintf(out, sizeof out, "%s/%s", bs_test_tmpdir, tag);
-    bs_override ov[32];
-    char texts[32][256];
-    int n = 0;
-    for (; overrides && overrides[n] && n < 32; n++) {
-        snprintf(texts[n], sizeof texts[n], "%s", overrides[n]);
-        char *eq = strchr(texts[n], '=');
-        if (!eq) {
-            bs_test_fail(__FILE__, __LINE__, "override '%s' has no '='", overrides[n]);
-            return BS_E_MODEL;
-        }
-        *eq = 0;
-        ov[n].name = texts[n];
-        ov[n].value = eq + 1;
-    }
+    if (res)
+        *res = NULL;
+    bs_model *m = bs_test_load(model, overrides);
+    if (!m)
+        return BS_E_MODEL;
     bs_error err;
-    bs_model *m = bs_model_load(path, ov, n, &err);
-    if (!m) {
-        char msg[2048];
-        bs_error_format(&err, msg, sizeof msg);
-        bs_test_fail(__FILE__, __LINE__, "loading %s: %s", model, msg);
-        if (res)
-            *res = NULL;
-        return err.code ? err.code : BS_E_MODEL;
-    }
     bs_run_options opt = bs_run_defaults();
     opt.out_dir = out;
     bs_results *r = NULL;
@@ -70,12 +51,25 @@ int bs_test_cli(const char *args, const char *tag)
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
-bs_model *bs_test_load(const char *model)
+bs_model *bs_test_load(const char *model, const char *const *overrides)
 {
-    char path[1024];
+    char path[1024], texts[32][256];
+    bs_override ov[32];
+    int n = 0;
     snprintf(path, sizeof path, "%s/%s", bs_test_srcdir, model);
+    for (; overrides && overrides[n] && n < 32; n++) {
+        snprintf(texts[n], sizeof texts[n], "%s", overrides[n]);
+        char *eq = strchr(texts[n], '=');
+        if (!eq) {
+            bs_test_fail(__FILE__, __LINE__, "override '%s' has no '='", overrides[n]);
+            return NULL;
+        }
+        *eq = 0;
+        ov[n].name = texts[n];
+        ov[n].value = eq + 1;
+    }
     bs_error err;
-    bs_model *m = bs_model_load(path, NULL, 0, &err);
+    bs_model *m = bs_model_load(path, ov, n, &err);
     if (!m) {
         char msg[2048];
         bs_error_format(&err, msg, sizeof msg);

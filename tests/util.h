@@ -19,9 +19,9 @@ int bs_test_run(const char *model, const char *const *overrides, const char *tag
    Returns its exit status, or -1 if it did not exit normally. */
 int bs_test_cli(const char *args, const char *tag);
 
-/* Load srcdir/model without overrides; NULL (and a test failure) if it
-   does not load. */
-bs_model *bs_test_load(const char *model);
+/* Load srcdir/model with overrides ("name=value", NULL-terminated, or
+   NULL); NULL (and a test failure) if it does not load. */
+bs_model *bs_test_load(const char *model, const char *const *overrides);
 
 /* Run options that write into tmpdir/tag (the path is kept in one of a
    few static buffers: fine for the options of one or two runs at once). */
