@@ -1,6 +1,7 @@
 /*
  * test_cli.c -- the blocksim program itself: exit statuses, messages on
- * stderr, --json, --help/--version, `blocks`, and Ctrl-C during a run.
+ * stderr, --help/--version, `blocks` (--json: test_cli_run.c; Ctrl-C:
+ * test_cli_signals.c).
  */
 #include <fcntl.h>
 #include <signal.h>
@@ -10,6 +11,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "blocksim/block.h"
 #include "test.h"
 #include "util.h"
 
@@ -62,37 +64,77 @@ void test_cli_exit_codes(void)
     CHECK_STR(first_line("check", "out"), "models/example.yaml: ok");
 }
 
+/* The first word of every line of tmpdir/tag.out: the names `blocks`
+   lists (at most 64, in a static table). */
+static int listed_names(const char *tag, char names[64][64])
+{
+    char path[1024], line[1024];
+    snprintf(path, sizeof path, "%s/%s.out", bs_test_tmpdir, tag);
+    FILE *f = fopen(path, "r");
+    int n = 0;
+    while (f && n < 64 && fgets(line, sizeof line, f))
+        if (sscanf(line, "%63s", names[n]) == 1)
+            n++;
+    if (f)
+        fclose(f);
+    return n;
+}
+
+/* `blocks` lists every registered type once, by its exact name (a
+   substring would let "demux" stand for "mux"), and every type the
+   README's table names is there; `blocks TYPE` lists the type's
+   parameters, each by name, in the schema's order. */
 void test_cli_blocks(void)
 {
     CHECK(bs_test_cli("blocks", "blocks") == 0);
-    char path[1024];
-    snprintf(path, sizeof path, "%s/blocks.out", bs_test_tmpdir);
+    char names[64][64];
+    int n = listed_names("blocks", names), registered = 0;
+    while (bs_block_types[registered])
+        registered++;
+    /* the registry, then the diagram's own structure: subsystem, inport, outport */
+    static const char *const structure[] = {"diagram", "subsystem", "inport", "outport"};
+    CHECK(n == registered + 4);
+    for (int i = 0; i < n; i++) {
+        if (i < registered)
+            CHECK(bs_find_block_type(names[i]) != NULL);
+        else
+            CHECK_STR(names[i], structure[i - registered]);   /* "diagram structure (...)" */
+        for (int j = 0; j < i; j++)
+            CHECK(strcmp(names[i], names[j]) != 0);
+    }
     const char *types[] = {"constant", "step", "sine", "clock", "gain", "sum", "product",
                            "integrator", "transfer_function", "state_space", "mux", "demux",
                            "scope", "psd"};
-    for (size_t i = 0; i < sizeof types / sizeof types[0]; i++)
-        CHECK(file_contains(path, types[i]));
+    for (size_t t = 0; t < sizeof types / sizeof types[0]; t++) {
+        int found = 0;
+        for (int i = 0; i < n; i++)
+            found += strcmp(names[i], types[t]) == 0;
+        if (found != 1)
+            bs_test_fail(__FILE__, __LINE__, "'%s' is listed %d times", types[t], found);
+    }
+    static const char *const described[] = {"sine", "transfer_function", "psd"};
+    for (size_t d = 0; d < sizeof described / sizeof described[0]; d++) {
+        char args[64];
+        snprintf(args, sizeof args, "blocks %s", described[d]);
+        CHECK(bs_test_cli(args, "blocks_type") == 0);
+        const bs_block_type *type = bs_find_block_type(described[d]);
+        int k = listed_names("blocks_type", names), p = 0;
+        /* "TYPE: summary", "parameters:", then one line per parameter */
+        CHECK(k >= 2 && strcmp(names[1], "parameters:") == 0);
+        for (; type && type->params[p].name; p++)
+            CHECK_STR(p + 2 < k ? names[p + 2] : NULL, type->params[p].name);
+        CHECK(k == p + 2);
+    }
     CHECK(bs_test_cli("blocks sine", "sine") == 0);
-    snprintf(path, sizeof path, "%s/sine.out", bs_test_tmpdir);
-    CHECK(file_contains(path, "amplitude") && file_contains(path, "frequency"));
+    CHECK(strstr(bs_test_text("sine", "out"), "\n  amplitude        number     1  ") != NULL);
     CHECK(bs_test_cli("blocks sinus", "sinus") == 2);
+    CHECK_STR(first_line("sinus", "err"), "blocksim: blocks: unknown block type 'sinus' (did you "
+              "mean 'sine'?)");
+    /* the diagram's own types, described though not in the registry */
     CHECK(bs_test_cli("blocks subsystem", "subsystem") == 0);
+    char path[1024];
     snprintf(path, sizeof path, "%s/subsystem.out", bs_test_tmpdir);
     CHECK(file_contains(path, "file") && file_contains(path, "parameters"));
-}
-
-void test_cli_run_json(void)
-{
-    char args[2048];
-    snprintf(args, sizeof args, "run models/example.yaml --json --stats --out '%s/cli-json'",
-             bs_test_tmpdir);
-    CHECK(bs_test_cli(args, "json") == 0);
-    char path[1024];
-    snprintf(path, sizeof path, "%s/json.out", bs_test_tmpdir);
-    CHECK(file_contains(path, "{\"model\": \"models/example.yaml\", \"status\": \"complete\""));
-    CHECK(file_contains(path, "\"scope\": {\"type\": \"scope\""));
-    CHECK(file_contains(path, "\"stats\": {\"steps\": "));
-    CHECK(file_contains(path, "\"peak_rad_s\": "));
 }
 
 void test_cli_solver_failure(void)
@@ -105,41 +147,4 @@ void test_cli_solver_failure(void)
     char path[1024];
     snprintf(path, sizeof path, "%s/blowup.out", bs_test_tmpdir);
     CHECK(file_contains(path, "PARTIAL"));
-}
-
-/* Ctrl-C: the run stops cleanly with status 130, and what was computed is
-   kept, whole, under the .partial name. */
-void test_cli_interrupt(void)
-{
-    char out[1024], model[1024], err[1024];
-    snprintf(out, sizeof out, "%s/cli-int", bs_test_tmpdir);
-    snprintf(model, sizeof model, "%s/tests/models/engine_long.yaml", bs_test_srcdir);
-    snprintf(err, sizeof err, "%s/int.err", bs_test_tmpdir);
-    pid_t pid = fork();
-    if (pid == 0) {
-        int fd = open(err, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        dup2(fd, 1);
-        dup2(fd, 2);
-        execl(bs_test_blocksim, "blocksim", "run", model, "--out", out, (char *)NULL);
-        _exit(127);
-    }
-    struct timespec ts = {0, 400 * 1000 * 1000};
-    nanosleep(&ts, NULL);
-    kill(pid, SIGINT);
-    int st = 0;
-    waitpid(pid, &st, 0);
-    CHECK(WIFEXITED(st) && WEXITSTATUS(st) == 130);
-    CHECK(file_contains(err, "interrupted at t = "));
-    char path[1200];
-    snprintf(path, sizeof path, "%s/sc.partial.csv", out);
-    bs_csv *c = bs_csv_read(path);
-    CHECK(bs_csv_rows(c) >= 1); /* a loaded machine may not get far in 0.4 s */
-    /* the last row is whole: t on the grid and x = (1 - cos 3t)/3 */
-    int last = bs_csv_rows(c) - 1;
-    double t = bs_csv_get(c, last, 0);
-    CHECK_CLOSE(t, 0.01 * last, 0, 1e-9);
-    CHECK_CLOSE(bs_csv_get(c, last, 1), (1 - cos(3 * t)) / 3, 0, 1e-4);
-    bs_csv_free(c);
-    snprintf(path, sizeof path, "%s/sc.csv", out);
-    CHECK(access(path, F_OK) != 0);
 }
