@@ -73,7 +73,8 @@ static int listed_names(const char *tag, char names[64][64])
     FILE *f = fopen(path, "r");
     int n = 0;
     while (f && n < 64 && fgets(line, sizeof line, f))
-        if (sscanf(line, "%63s", names[n]) == 1)
+        if (strncmp(line, "    ", 4) != 0 &&        /* not a description's second line */
+            sscanf(line, "%63s", names[n]) == 1)
             n++;
     if (f)
         fclose(f);
@@ -125,6 +126,12 @@ void test_cli_blocks(void)
             CHECK_STR(p + 2 < k ? names[p + 2] : NULL, type->params[p].name);
         CHECK(k == p + 2);
     }
+    /* a parameter with a fixed set of values lists them */
+    CHECK(bs_test_cli("blocks psd", "blocks_psd") == 0);
+    CHECK(strstr(bs_test_text("blocks_psd", "out"),
+                 "\n  window           text       rectangular    rectangular, hann, hamming or "
+                 "blackman\n                                             one of: "
+                 "rectangular|hann|hamming|blackman\n") != NULL);
     CHECK(bs_test_cli("blocks sine", "sine") == 0);
     CHECK(strstr(bs_test_text("sine", "out"), "\n  amplitude        number     1  ") != NULL);
     CHECK(bs_test_cli("blocks sinus", "sinus") == 2);

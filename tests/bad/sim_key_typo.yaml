@@ -7,3 +7,4 @@ blocks:
   sc: {type: scope}
 connections:
   - {from: c, to: sc}
+# schema: invalid

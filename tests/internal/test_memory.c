@@ -1,10 +1,13 @@
 /*
  * test_memory.c -- blocks filled at once (engine/base/memory.c): usable
  * to their last byte, aligned as promised, released by free(), and
- * filled with a small fraction of the page faults a malloc'd block
- * costs (the reason they exist).  Where the kernel neither prefaults
- * (MADV_POPULATE_WRITE, Linux 5.14), or under AddressSanitizer, the
- * fault count is not checked, and the test says so.
+ * resident before their first write (the reason they exist: the kernel
+ * fills them in one call, 0.7 us a page here against 10 us a fault).
+ * Where the kernel does not prefault (MADV_POPULATE_WRITE, Linux 5.14),
+ * or under AddressSanitizer, residency is not checked, and the test says
+ * so.  The page faults are printed, not checked: the kernel counts the
+ * pages it prefaults as faults, so their number says only whether it
+ * gave huge pages (12 for 24 MiB) or could not (6144).
  */
 #define _DEFAULT_SOURCE        /* madvise, getrusage */
 
@@ -70,6 +73,11 @@ void test_memory_filled(void)
     long before = minor_faults();
     char *c = bs_alloc_filled(large, large);
     CHECK(c && (uintptr_t)c % ((size_t)2 << 20) == 0);
+    size_t resident = 0;
+    static unsigned char in_core[((size_t)24 << 20) / 4096];
+    if (c && mincore(c, large, in_core) == 0)
+        for (size_t i = 0; i < sizeof in_core; i++)
+            resident += in_core[i] & 1;
     if (c) {
         for (size_t i = 0; i < large; i += 4096)
             c[i] = (char)i;
@@ -77,11 +85,12 @@ void test_memory_filled(void)
     }
     long faults = minor_faults() - before;
     free(c);
-    /* 6144 pages: malloc'd and written, one fault each */
+    /* 6144 pages, every one resident before it is written */
     if (kernel_populates())
-        CHECK(faults < 6144 / 8);
+        CHECK(resident == 6144);
     else
-        printf("    (fault count not checked: %s)\n",
+        printf("    (residency not checked: %s)\n",
                SANITIZED ? "AddressSanitizer's allocator" : "this kernel does not prefault");
-    printf("    24 MiB filled with %ld page faults (6144 pages)\n", faults);
+    printf("    24 MiB: %zu of 6144 pages resident before the first write, %ld page faults\n",
+           resident, faults);
 }
