@@ -101,6 +101,11 @@ engine_src = files(
 
 blocks_src = files(
   'blocks/registry.c',
+  # what a family of blocks shares (not block types: registry.c lists none)
+  'blocks/family_lti.c',
+  'blocks/family_modes.c',
+  'blocks/family_pid.c',
+  'blocks/family_states.c',
   'blocks/constant.c',
   'blocks/step.c',
   'blocks/sine.c',
