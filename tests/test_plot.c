@@ -769,6 +769,21 @@ void test_plot_options(void)
     CHECK(svg && strstr(svg, "<bs:mark x=\"6.53451\" label=\"mode2\"/>") != NULL);
     free(svg);
 
+    /* run's --from/--to are a time window: the scopes' pictures show it,
+       the spectra's keep their whole frequency range (0.05 Hz to the
+       Nyquist frequency, 500 Hz) rather than reading seconds as rad/s */
+    snprintf(args, sizeof args, "run models/suspension.yaml --stop-time 20 --plot --from 5 "
+             "--to 8 --out '%s/run_window'", dir);
+    CHECK(bs_test_cli(args, "plot_opt_run_window") == 0);
+    svg = svg_of("plot_opt/run_window", "fig11_bounce.svg");
+    CHECK_ATTR(svg, 1, "x-from", "5");
+    CHECK_ATTR(svg, 1, "x-to", "8");
+    free(svg);
+    svg = svg_of("plot_opt/run_window", "fig3_bounce_psd.svg");
+    CHECK_ATTR(svg, 1, "x-title", "f [Hz]");
+    CHECK_ATTR(svg, 1, "x-to", "500");
+    free(svg);
+
     /* --plot adds pictures, not words */
     const char *variants[][2] = {
         {"run models/example.yaml --out '%s/plain'",

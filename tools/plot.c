@@ -583,6 +583,8 @@ int bs_plot_results(const bs_results *r, const bs_model *m, const bs_plot_option
         bs_plot_table drawn = {names, units, cols, bs_table_rows(t), bs_table_data(t)};
         bs_plot_options o = opt ? *opt : bs_plot_defaults();
         o.name = bs_table_block(t);
+        if (strcmp(names[0], "t") != 0)
+            o.from = o.to = NAN;  /* run's --from/--to are times: not a spectrum's x */
         const double *from = m ? bs_model_block_numbers(m, o.name, "plot_from", NULL, NULL)
                                : NULL;
         const double *to = m ? bs_model_block_numbers(m, o.name, "plot_to", NULL, NULL) : NULL;
