@@ -7,9 +7,11 @@
  * refused as such.
  */
 #include <dirent.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "blocksim/block.h"
@@ -140,6 +142,68 @@ void test_limits_dense_jacobian(void)
     char csv[1200];
     snprintf(csv, sizeof csv, "%s/sc.csv", out);
     CHECK(stat(csv, &st) != 0);
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+#define SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SANITIZED 1
+#endif
+#endif
+#ifndef SANITIZED
+#define SANITIZED 0
+#endif
+
+/* Within the budget but past what the process may map (ulimit -v 100 MB):
+   the 137 MiB dense Jacobian of an order-3000 transfer function is an
+   "out of memory" at the block with the solver that needs none of it,
+   exit 1, nothing written -- SUNDIALS itself writes through the NULL of
+   a failed allocation, so the run asks the C library first.  Not under
+   AddressSanitizer, whose shadow memory needs terabytes of addresses. */
+void test_limits_out_of_address_space(void)
+{
+    if (SANITIZED) {
+        printf("    (not run: AddressSanitizer cannot run under ulimit -v)\n");
+        return;
+    }
+    char path[1024], out[1100];
+    snprintf(path, sizeof path, "%s/limits_as.yaml", bs_test_tmpdir);
+    snprintf(out, sizeof out, "%s/limits_as", bs_test_tmpdir);
+    FILE *f = fopen(path, "w");
+    CHECK(f != NULL);
+    if (!f)
+        return;
+    fputs("simulation: {stop: 0.01, linear_solver: dense}\nblocks:\n  u: {type: step}\n"
+          "  tf:\n    type: transfer_function\n    num: [1]\n    den: [1", f);
+    for (int i = 0; i < 3000; i++)
+        fputs(i == 2999 ? ", 1" : ", 0", f);
+    fputs("]\n  sc: {type: scope}\nconnections:\n  - {from: u, to: tf}\n"
+          "  - {from: tf, to: sc}\n", f);
+    fclose(f);
+    char cmd[4000];
+    snprintf(cmd, sizeof cmd, "ulimit -v 100000 && '%s' run '%s' --out '%s' >/dev/null "
+             "2>'%s/limits_as.err'", bs_test_blocksim, path, out, bs_test_tmpdir);
+    int st = system(cmd);
+    CHECK(WIFEXITED(st) && WEXITSTATUS(st) == 1);
+    const char *err = bs_test_text("limits_as", "err");
+    CHECK(strstr(err, ":4:3: block 'tf' (transfer_function): out of memory: the dense Jacobian "
+                      "of the model's 3000 states (3000 of them its own) needs 137.33 MiB; set "
+                      "simulation.linear_solver: klu (its Jacobian has 6000 nonzeros, not "
+                      "9000000)") != NULL);
+    DIR *d = opendir(out);                      /* no file in it */
+    int files = 0;
+    for (struct dirent *e; d && (e = readdir(d));)
+        files += e->d_name[0] != '.';
+    if (d)
+        closedir(d);
+    CHECK(files == 0);
+    /* and with KLU, as the message says, it runs in the same limit */
+    snprintf(cmd, sizeof cmd, "sed -i 's/linear_solver: dense/linear_solver: klu/' '%s' && "
+             "ulimit -v 100000 && '%s' run '%s' --out '%s' >/dev/null 2>&1", path,
+             bs_test_blocksim, path, out);
+    st = system(cmd);
+    CHECK(WIFEXITED(st) && WEXITSTATUS(st) == 0);
 }
 
 /* A directory and a pipe are not model files: said so, exit 2. */

@@ -120,6 +120,8 @@ struct bs_sim {
     bs_results *results;      /* what the run records                        */
     bs_error *run_error;      /* where block errors go                       */
     int partial;              /* the run did not complete                    */
+    int refused;              /* refused before its first step (the solver's
+                                 memory): no sink finishes, no file is written */
     double reserved;          /* bytes held against the memory limit         */
     double memory_limit;      /* the model's, or the run options' if smaller */
     char **claims;            /* file names claimed in this run              */

@@ -454,6 +454,7 @@ void bs_sim_begin(bs_sim *s, double t1, const char *out_dir, bs_results *r, bs_e
     s->results = r;
     s->run_error = err;
     s->partial = 0;
+    s->refused = 0;
     /* what the model and this sim's tables already hold counts */
     s->reserved = (double)s->m->arena.total + (double)s->arena.total;
     s->memory_limit = s->m->sim.memory_limit;
@@ -573,12 +574,31 @@ static int reserve_jacobian(bs_sim *s, const bs_solver_config *cfg, bs_error *er
     } else if (cfg->linear_solver == BS_LINEAR_KLU) {
         bytes = 4.0 * (double)j->nnz * (sizeof(double) + sizeof(long));
     }
-    char what[160];
+    char what[160], hint[200] = "";
     snprintf(what, sizeof what, "the %s Jacobian of the model's %d states (%d of them its own)",
              bs_linear_solver_name(cfg->linear_solver), m->nx, most->nx);
-    return bs_sim_reserve(s, most, bytes, what,
-                          "integrate with simulation.method: adams, which needs no Jacobian",
-                          err);
+    if (cfg->linear_solver == BS_LINEAR_DENSE && j && (double)j->nnz < n * n / 4)
+        snprintf(hint, sizeof hint, "set simulation.linear_solver: klu (its Jacobian has %ld "
+                 "nonzeros, not %.0f), or ", j->nnz, n * n);
+    snprintf(hint + strlen(hint), sizeof hint - strlen(hint),
+             "integrate with simulation.method: adams, which needs no Jacobian");
+    if (bs_sim_reserve(s, most, bytes, what, hint, err))
+        return err->code;
+    /* SUNDIALS does not survive a failed allocation of its matrices (it
+       writes through the NULL): ask the C library first for as much as
+       it will take (and a margin, for CVODE's vectors and what it
+       allocates on the way), so that a process limit (ulimit -v) is a
+       message */
+    void *probe = bytes >= (1 << 20) ? malloc((size_t)(bytes * 1.05) + (8 << 20)) : NULL;
+    if (bytes >= (1 << 20) && !probe) {
+        char needs[32];
+        bs_format_bytes(bytes, needs, sizeof needs);
+        return bs_error_set(err, BS_E_NOMEM, bs_block_file(most), most->mark.line,
+                            most->mark.column, "block '%s' (%s): out of memory: %s needs %s; %s",
+                            most->name, most->type->name, what, needs, hint);
+    }
+    free(probe);
+    return 0;
 }
 
 /* Newton's linear solver: the model's choice, `auto` resolved by size and
@@ -785,8 +805,10 @@ static int integrate(bs_sim *s, const bs_run_options *opt, double *t_end, bs_err
                                 .linear_solver = BS_LINEAR_DENSE};
         if (m->nx > 0 && !m->sim.adams && choose_linear_solver(s, &cfg, err))
             return err->code;
-        if (m->nx > 0 && !m->sim.adams && reserve_jacobian(s, &cfg, err))
-            return BS_E_MODEL;
+        if (m->nx > 0 && !m->sim.adams && reserve_jacobian(s, &cfg, err)) {
+            s->refused = 1;
+            return err->code;
+        }
         s->solver = bs_solver_new(m->nx ? m->nx : 1, t, s->x, &cfg, rhs, s, err);
         if (!s->solver)
             rc = BS_E_SOLVER;
@@ -887,6 +909,8 @@ int bs_sim_run(bs_sim *s, const bs_run_options *opt, bs_results **results, bs_er
     int started = rc == 0; /* a block refused to start: nothing ran, touch no file */
     if (started)
         rc = integrate(s, opt, &t_end, err);
+    if (s->refused)
+        started = 0;
 
     /* finish even after a failure: sinks keep what was computed, marked partial */
     s->partial = rc != 0;
