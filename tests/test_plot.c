@@ -895,3 +895,38 @@ void test_plot_marks_by_part(void)
     CHECK(strstr(svg, "fig11_y1") == NULL);
     free(svg);
 }
+
+/* freqresp --plot --marks --freq-unit rad/s: the Bode plot of Figure
+   11's car in rad/s, marked with its own part's damped frequencies (the
+   reference's 4.967586354 and 6.168110393 rad/s) and its road sine
+   (2 pi V / lambda = 2 pi (50 / 3.6) / 5 = 17.4533 rad/s), on both panels,
+   and nothing of Figure 8's road; the two flags without --plot are a
+   usage error. */
+void test_plot_freqresp_marks(void)
+{
+    char args[2048];
+    snprintf(args, sizeof args, "freqresp models/suspension.yaml --input fig11_y1 --output "
+             "fig11_x,fig11_theta --csv '%s/bode_marks.csv' --plot --marks --freq-unit rad/s",
+             bs_test_tmpdir);
+    CHECK(bs_test_cli(args, "freqresp_marks") == 0);
+    char *svg = tmp_text("bode_marks.svg");
+    CHECK(svg != NULL);
+    if (!svg)
+        return;
+    CHECK_ATTR(svg, 1, "x-title", "ω [rad/s]");
+    CHECK_ATTR(svg, 2, "x-title", "ω [rad/s]");
+    const char *want[] = {"<bs:mark x=\"4.96759\" label=\"mode 1\"/>",
+                          "<bs:mark x=\"6.16811\" label=\"mode 2\"/>",
+                          "<bs:mark x=\"17.4533\" label=\"fig11_y1\"/>"};
+    for (int i = 0; i < 3; i++) {
+        const char *first = strstr(svg, want[i]);
+        CHECK(first && strstr(first + 1, want[i]));          /* on both panels */
+    }
+    CHECK(strstr(svg, "fig8_y1") == NULL);
+    free(svg);
+    CHECK(bs_test_cli("freqresp models/suspension.yaml --input fig11_y1 --output fig11_x "
+                      "--marks", "freqresp_marks_alone") == 2);
+    CHECK(strstr(bs_test_text("freqresp_marks_alone", "err"), "give --plot") != NULL);
+    CHECK(bs_test_cli("freqresp models/suspension.yaml --input fig11_y1 --output fig11_x "
+                      "--csv x.csv --plot --freq-unit khz", "freqresp_bad_unit") == 2);
+}

@@ -22,7 +22,8 @@ enum {                         /* the options, as bits of a command's mask    */
     O_JSON = 1 << 4, O_NORMALIZE = 1 << 5, O_SHAPE = 1 << 6, O_IC = 1 << 7,
     O_MODE = 1 << 8, O_DECOMPOSE = 1 << 9, O_SCALE = 1 << 10, O_FROM = 1 << 11,
     O_TO = 1 << 12, O_POINTS = 1 << 13, O_AT = 1 << 14, O_CSV = 1 << 15, O_STEADY = 1 << 16,
-    O_OPPOINT = 1 << 17, O_PLOT = 1 << 18, O_WITH = 1 << 19, O_PART = 1 << 20
+    O_OPPOINT = 1 << 17, O_PLOT = 1 << 18, O_WITH = 1 << 19, O_PART = 1 << 20,
+    O_FREQ_UNIT = 1 << 21, O_MARKS = 1 << 22
 };
 
 typedef struct {
@@ -46,7 +47,8 @@ typedef struct {
     int n_swaps;
     const char *part;                        /* --part NAME                  */
     const char *normalize, *scale, *csv;     /* --normalize, --scale, --csv  */
-    int json, decompose, steady;             /* switches                     */
+    int json, decompose, steady, marks;      /* switches                     */
+    int rad_s;                               /* --freq-unit rad/s (plots)    */
     int mode, points;                        /* --mode (0: all), --points    */
     double from, to, at;                     /* --from, --to, --at           */
 } analysis_args;

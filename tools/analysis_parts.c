@@ -37,10 +37,7 @@ static int block_index(const bs_model *m, const char *named)
     char buf[600];
     snprintf(buf, sizeof buf, "%s", named);
     buf[strcspn(buf, ".*[")] = 0;
-    for (int i = 0; i < bs_model_block_count(m); i++)
-        if (strcmp(bs_model_block_name(m, i), buf) == 0)
-            return i;
-    return -1;
+    return bs_model_block_index(m, buf);
 }
 
 /* The part every named block is in: its index, -1 when none is named,

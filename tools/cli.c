@@ -201,14 +201,6 @@ static int known(const double *omega, const int *part, int n, double w, int p)
     return 0;
 }
 
-static int index_of_block(const bs_model *m, const char *name)
-{
-    for (int i = 0; i < bs_model_block_count(m); i++)
-        if (strcmp(bs_model_block_name(m, i), name) == 0)
-            return i;
-    return -1;
-}
-
 /* The oscillatory modes of one part: the linearization kept to the states
    of the part's blocks. */
 static int part_modes(const bs_model *m, const bs_parts *parts, int p, double *omega,
@@ -262,7 +254,7 @@ int bs_cli_marks(const bs_model *m, double *omega, char (*label)[64], int *part,
     int n_ph = 0;
     if (bs_model_phasors(m, &ph, &n_ph, &err) == 0)
         for (int i = 0; i < n_ph && n < max; i++) {
-            int b = index_of_block(m, ph[i].block);
+            int b = bs_model_block_index(m, ph[i].block);
             int p = parts && b >= 0 ? bs_parts_of_block(parts, b) : -1;
             if (ph[i].omega > 0 && !known(omega, part, n, ph[i].omega, p)) {
                 omega[n] = ph[i].omega;

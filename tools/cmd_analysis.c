@@ -130,6 +130,10 @@ static const bs_option options[] = {
     {"--csv", NULL, O_CSV, "FILE", "also write the sweep as CSV"},
     {"--plot", NULL, O_PLOT, NULL, "with --csv: also draw it as a Bode plot, NAME.png and "
      "NAME.svg (NAME: FILE less .csv)"},
+    {"--freq-unit", NULL, O_FREQ_UNIT, "hz|rad/s", "with --plot: the frequency axis in Hz "
+     "(default) or rad/s"},
+    {"--marks", NULL, O_MARKS, NULL, "with --plot: mark the modes' and the sine sources' "
+     "frequencies"},
     {"--steady", NULL, O_STEADY, NULL, "steady response to the model's own sine sources"},
     {"--at-state", NULL, O_OPPOINT, "STATE=VALUE,...", "linearize here instead of at the "
      "initial state (the other states keep theirs)"},
@@ -158,7 +162,7 @@ static const command_spec commands[] = {
     [C_FREQRESP] = {{"freqresp", "MODEL", "frequency response, or --steady: the response to "
                      "the model's sines", options, O_INPUT | O_OUTPUT | O_STATES | O_PART | O_PARAM |
                      O_WITH | O_OPPOINT | O_JSON | O_FROM | O_TO | O_POINTS | O_AT | O_CSV | O_PLOT |
-                     O_STEADY, 1, 1, footer}, O_OUTPUT},
+                     O_STEADY | O_FREQ_UNIT | O_MARKS, 1, 1, footer}, O_OUTPUT},
 };
 
 /* Append the comma-separated items of text (modified) to list. */
@@ -197,6 +201,11 @@ static int parse_value(void *ctx, const bs_option *o, char *v)
     case O_PART: a->part = v; return 0;
     case O_SCALE: a->scale = v; return 0;
     case O_CSV: a->csv = v; return 0;
+    case O_FREQ_UNIT:
+        if ((x = bs_cli_freq_unit("freqresp: --freq-unit", v)) < 0)
+            return 2;
+        a->rad_s = x != 0;
+        return 0;
     case O_FROM: return number(o->name, v, &a->from);
     case O_TO: return number(o->name, v, &a->to);
     case O_AT: return number(o->name, v, &a->at);
@@ -266,6 +275,10 @@ int analysis_parse(int command, int argc, char **argv, analysis_args *a)
                                   "--plot");
     if ((a->given & O_PLOT) && !(a->given & O_CSV))
         return bs_cli_usage_error("freqresp: --plot draws the --csv file: give --csv FILE too");
+    if ((a->given & (O_FREQ_UNIT | O_MARKS)) && !(a->given & O_PLOT))
+        return bs_cli_usage_error("freqresp: --freq-unit and --marks shape the Bode plot: give "
+                                  "--plot (and --csv FILE) too");
+    a->marks = (a->given & O_MARKS) != 0;
     if ((a->given & O_AT) && (a->given & (O_FROM | O_TO | O_POINTS)))
         return bs_cli_usage_error("freqresp: --at is one frequency; drop --from/--to/--points");
     if ((a->given & O_AT) && !(a->at >= 0))
@@ -771,7 +784,7 @@ static int steady(analysis_args *a)
 
 /* --plot: FILE.csv (or FILE) -> FILE.png and FILE.svg, as `blocksim plot`
    would draw it.  0 or exit status 1 after a message. */
-static int plot_csv(const char *csv)
+static int plot_csv(const char *csv, const analysis_args *a, const bs_model *m)
 {
     char base[4096], err[1024];
     size_t n = strlen(csv);
@@ -779,6 +792,27 @@ static int plot_csv(const char *csv)
         n -= 4;
     snprintf(base, sizeof base, "%.*s", (int)n, csv);
     bs_plot_options o = bs_plot_defaults();
+    o.freq_unit = a->rad_s ? BS_PLOT_RAD_S : BS_PLOT_HZ;
+    double omega[64];
+    char labels[64][64];
+    int parts[64];
+    bs_plot_mark marks[64];
+    if (a->marks && m) {       /* those of the part the first output is in */
+        bs_parts *p = NULL;
+        bs_error err_parts;
+        char first[600];
+        snprintf(first, sizeof first, "%s", a->outputs[0]);
+        first[strcspn(first, ".")] = 0;
+        int b = bs_model_block_index(m, first);
+        int part = b >= 0 && bs_model_parts(m, &p, &err_parts) == 0 ? bs_parts_of_block(p, b)
+                                                                    : -1;
+        bs_parts_free(p);
+        int found = bs_cli_marks(m, omega, labels, parts, 64);
+        for (int i = 0; i < found; i++)
+            if (part < 0 || parts[i] < 0 || parts[i] == part)
+                marks[o.n_marks++] = (bs_plot_mark){omega[i], labels[i], -1};
+        o.marks = marks;
+    }
     if (bs_plot_csv(csv, base, &o, err, sizeof err) == 0)
         return 0;
     fprintf(stderr, "blocksim: plot: %s\n", err);
@@ -917,7 +951,7 @@ done:
     if (whole && bs_whole_commit(whole, rc == 0) != 0 && rc == 0)
         rc = 1;
     if (csv && rc == 0 && (a.given & O_PLOT))
-        rc = plot_csv(a.csv);
+        rc = plot_csv(a.csv, &a, m);
     free(h);
     free(last);
     bs_linear_free(l);

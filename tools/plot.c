@@ -543,15 +543,6 @@ static int steady_bands(const bs_results *r, const bs_table *t, bs_plot_band *ba
     return n;
 }
 
-/* The block index (file order) of the block named `name`, or -1. */
-static int block_index(const bs_model *m, const char *name)
-{
-    for (int i = 0; i < bs_model_block_count(m); i++)
-        if (strcmp(bs_model_block_name(m, i), name) == 0)
-            return i;
-    return -1;
-}
-
 int bs_plot_results(const bs_results *r, const bs_model *m, const bs_plot_options *opt,
                     int bands)
 {
@@ -597,7 +588,7 @@ int bs_plot_results(const bs_results *r, const bs_model *m, const bs_plot_option
             o.n_bands = steady_bands(r, t, band, cols);
         }
         if (o.n_marks) {          /* a part's marks on its own tables only */
-            int b = parts ? block_index(m, o.name) : -1;
+            int b = parts ? bs_model_block_index(m, o.name) : -1;
             int part = b >= 0 ? bs_parts_of_block(parts, b) : -1;
             int n = 0;
             for (int k = 0; k < o.n_marks && n < 64; k++)

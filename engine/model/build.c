@@ -751,6 +751,7 @@ const bs_error *bs_model_warning(const bs_model *m, int i) { return &m->warnings
 int bs_model_state_count(const bs_model *m) { return m->nx; }
 int bs_model_block_count(const bs_model *m) { return m->n_blocks; }
 const char *bs_model_block_name(const bs_model *m, int i) { return m->blocks[i].name; }
+int bs_model_block_index(const bs_model *m, const char *name) { return bs_block_find(m, name); }
 /* Every parameter by full name: the model's own, then each subsystem's
    ("car/c1"), as -p and sweeps name them. */
 static const bs_vars *all_params(const bs_model *m)

@@ -200,6 +200,8 @@ BS_API int bs_model_state_count(const bs_model *m);
    before a run.  Strings are owned by the model. */
 BS_API int bs_model_block_count(const bs_model *m);
 BS_API const char *bs_model_block_name(const bs_model *m, int i);  /* file order */
+/* The file-order index of the block named `name` (a hash lookup), or -1. */
+BS_API int bs_model_block_index(const bs_model *m, const char *name);
 /* The type name of the block named `block`, or NULL if there is none. */
 BS_API const char *bs_model_block_type(const bs_model *m, const char *block);
 /* The label of the k-th signal (0-based) that `block` reports results
