@@ -206,6 +206,39 @@ void test_limits_out_of_address_space(void)
     CHECK(WIFEXITED(st) && WEXITSTATUS(st) == 0);
 }
 
+/* A model file over 1 GiB (a sparse file: no disk is used) is refused
+   before a byte is read, for the model and for a subsystem's file, at
+   the line that names it; exit 2. */
+void test_limits_file_size(void)
+{
+    char big[1024], top[1100], args[2400];
+    snprintf(big, sizeof big, "%s/limits_big.yaml", bs_test_tmpdir);
+    FILE *f = fopen(big, "w");
+    CHECK(f != NULL);
+    if (!f)
+        return;
+    CHECK(ftruncate(fileno(f), ((off_t)1 << 30) + 1) == 0);
+    fclose(f);
+    snprintf(args, sizeof args, "check '%s'", big);
+    CHECK(bs_test_cli(args, "limits_big") == 2);
+    CHECK(strstr(bs_test_text("limits_big", "err"),
+                 "limits_big.yaml: is 1.0 GiB: model files are limited to 1 GiB") != NULL);
+    snprintf(top, sizeof top, "%s/limits_big_top.yaml", bs_test_tmpdir);
+    f = fopen(top, "w");
+    CHECK(f != NULL);
+    if (!f)
+        return;
+    fputs("blocks:\n  c: {type: constant}\n  sub: {type: subsystem, file: limits_big.yaml}\n"
+          "connections:\n  - {from: c, to: sub}\n", f);
+    fclose(f);
+    snprintf(args, sizeof args, "check '%s'", top);
+    CHECK(bs_test_cli(args, "limits_big_sub") == 2);
+    const char *err = bs_test_text("limits_big_sub", "err");
+    CHECK(strstr(err, "limits_big_top.yaml:3:") != NULL);
+    CHECK(strstr(err, "model files are limited to 1 GiB") != NULL);
+    unlink(big);
+}
+
 /* A directory and a pipe are not model files: said so, exit 2. */
 void test_limits_not_a_file(void)
 {

@@ -116,6 +116,7 @@ X(test_limits_every_bad_model_says_why)
 X(test_limits_every_block_type_from_defaults)
 X(test_limits_dense_jacobian)
 X(test_limits_out_of_address_space)
+X(test_limits_file_size)
 X(test_limits_not_a_file)
 
 /* bad models: test_bad.c */
