@@ -252,6 +252,76 @@ void test_hybrid_switching(void)
     bs_results_free(r);
 }
 
+/* ---- Vector inputs ------------------------------------------------------------- */
+
+/* The integral of sin t where sin t > 1/2 (t <= 6: one interval). */
+static double upper_sine_area(double t)
+{
+    if (t <= PI / 6)
+        return 0;
+    return t < 5 * PI / 6 ? cos(PI / 6) - cos(t) : sqrt(3.0);
+}
+
+/* The integrals of max(sin t, 1/2) and max(2 cos t, 1/2) (t <= 6); 2 cos t
+   = 1/2 at a = acos(1/4) and 2 pi - a. */
+static double top_sine_area(double t)
+{
+    if (t <= PI / 6)
+        return t / 2;
+    if (t <= 5 * PI / 6)
+        return PI / 12 + cos(PI / 6) - cos(t);
+    return PI / 12 + sqrt(3.0) + (t - 5 * PI / 6) / 2;
+}
+
+static double top_cosine_area(double t)
+{
+    const double a = acos(0.25);
+    if (t <= a)
+        return 2 * sin(t);
+    if (t <= 2 * PI - a)
+        return 2 * sin(a) + (t - a) / 2;
+    return 2 * sin(a) + PI - a + 2 * (sin(t) + sin(a));
+}
+
+/* Each element its own: v = [sin t, 2 cos t] clipped to [-1, 1] (the
+   second is 2 sin(t + pi/2), so its integral is clipped_area's from pi/2),
+   switched by the control [sin t, 0.5] against 0.5 with > (the second
+   element never passes: 0) and >= (it always passes: 2 cos t), and
+   max(v, 1/2); every integral within 1e-9 at every output time, the
+   switches' events where sin t = 1/2. */
+void test_hybrid_vectors(void)
+{
+    int rc;
+    bs_error err;
+    bs_results *r = bs_test_run_memory("tests/models/hybrid_vectors.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    const bs_table *tb = r ? bs_results_find_table(r, "sc") : NULL;
+    const char *labels[] = {"clip_area[1]", "clip_area[2]", "gt_area[1]", "gt_area[2]",
+                            "ge_area[1]", "ge_area[2]", "top_area[1]", "top_area[2]"};
+    int col[8], found = tb != NULL;
+    for (int k = 0; k < 8; k++)
+        found &= (col[k] = tb ? bs_table_column(tb, labels[k]) : -1) > 0;
+    CHECK(found && bs_table_rows(tb) == 601);
+    double worst[8] = {0};
+    for (long i = 0; found && i < bs_table_rows(tb); i++) {
+        const double *row = bs_table_data(tb) + i * bs_table_columns(tb);
+        double t = row[0];
+        double want[8] = {1 - cos(t), clipped_area(t + PI / 2) - clipped_area(PI / 2),
+                          upper_sine_area(t), 0, upper_sine_area(t), 2 * sin(t),
+                          top_sine_area(t), top_cosine_area(t)};
+        for (int k = 0; k < 8; k++)
+            worst[k] = fmax(worst[k], fabs(row[col[k]] - want[k]));
+    }
+    for (int k = 0; k < 8; k++)
+        CHECK_CLOSE(worst[k], 0, 0, 1e-9);
+    const char *switches[] = {"gt", "ge"};
+    for (int k = 0; k < 2; k++) {
+        CHECK_CLOSE(bs_test_event_time(r, switches[k], 0, 1, 0), PI / 6, 0, 1e-9);
+        CHECK_CLOSE(bs_test_event_time(r, switches[k], 0, -1, 0), 5 * PI / 6, 0, 1e-9);
+    }
+    bs_results_free(r);
+}
+
 /* ---- Filters and controllers -------------------------------------------------------- */
 
 /* derivative: sin t through s/(tau s + 1) from rest is (sin t - x)/tau,
