@@ -89,6 +89,10 @@ void test_hybrid_relay(void)
     }
     /* the lag's own value at the switches: exactly the thresholds */
     CHECK_CLOSE(TABLE_AT(r, "sc", "lag", 0.5), 1 - exp(-0.5 / tau), 0, 1e-9);
+    /* held_on starts on between the thresholds (its lag at 0.5, x1 = tau
+       y): it stays on, the lag falling as 0.5 e^(-t/tau), until 0.3 */
+    CHECK_CLOSE(TABLE_AT(r, "sc_on", "lag_on", 0.1), 0.5 * exp(-0.1 / tau), 0, 1e-9);
+    CHECK_CLOSE(bs_test_event_time(r, "held_on", 1, -1, 0), tau * log(0.5 / 0.3), 1e-8, 0);
     bs_results_free(r);
 }
 
