@@ -37,7 +37,7 @@ static const double *column(const bs_results *r, const char *block, const char *
 /* u_k = sin(0.37 k T), T = 0.01, k = 0 .. 10^5: three discrete
    integrators (K = 2, x0 = 1) and H(z) = (0.5 z + 0.2)/(z^2 - 1.2 z + 0.5)
    (as lists and in z), a discrete state space and a clamped discrete PID
-   against their difference equations, 1e-12. */
+   (its integral from x0 = 0.1) against their difference equations, 1e-12. */
 void test_discrete_difference(void)
 {
     int rc, stride = 0, col;
@@ -51,7 +51,7 @@ void test_discrete_difference(void)
     int cols[7];
     for (int i = 0; i < 7 && d; i++)
         column(r, "sc", names[i], &stride, &rows, &cols[i]);
-    double kt = 2 * 0.01, fe = 1, be = 1, tr = 1, s1 = 1, s2 = 0, xi = 0, xf = 0;
+    double kt = 2 * 0.01, fe = 1, be = 1, tr = 1, s1 = 1, s2 = 0, xi = 0.1, xf = 0;
     double u1 = 0, u2 = 0, y1 = 0, y2 = 0, worst[7] = {0};
     int late_t = 0;
     for (long k = 0; d && k < rows; k++) {

@@ -332,7 +332,8 @@ void test_hybrid_vectors(void)
    x = (sin t - tau cos t + tau e^(-t/tau))/(1 + tau^2), 1e-7; pid on
    e = 1: 0.5 + t + 10 e^(-5t), 1e-7; the clamped pid (see the model):
    piecewise linear, 1e-9, its limits met at 1.5 and 6 (events, 1e-9) --
-   without anti-windup it would still be at 2 at t = 3.2. */
+   without anti-windup it would still be at 2 at t = 3.2; a pid from
+   x0 = 0.25 whose only feedthrough is its D term, on sin t, 1e-7. */
 void test_hybrid_filters(void)
 {
     int rc;
@@ -348,6 +349,9 @@ void test_hybrid_filters(void)
         CHECK_CLOSE(TABLE_AT(r, "sc", "ctl", t), 0.5 + t + 10 * exp(-5 * t), 0, 1e-7);
         double held = t < 1.5 ? 0.5 + t : t < 3 ? 2 : t < 6 ? 4 - t : -2;
         CHECK_CLOSE(TABLE_AT(r, "sc", "held", t), held, 0, 1e-9);
+        double filtered = 5.0 / 26 * (5 * sin(t) - cos(t) + exp(-5 * t));
+        CHECK_CLOSE(TABLE_AT(r, "sc", "sampled", t), 2 * (1.25 - cos(t)) +
+                    5 * (sin(t) - filtered), 0, 1e-7);
     }
     CHECK_CLOSE(bs_test_event_time(r, "held", 0, 1, 0), 1.5, 0, 1e-9);
     CHECK_CLOSE(bs_test_event_time(r, "held", 1, -1, 0), 6, 0, 1e-9);

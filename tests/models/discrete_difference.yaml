@@ -5,7 +5,7 @@
 # in z, and the state space x_(k+1) = A x_k + B u_k, y_k = C x_k + D u_k
 # with A = [0.9 0.1; -0.2 0.8], B = [1; 0.5], C = [1 -1], D = 0.3,
 # x_0 = [1, 0], and a discrete PID (P 0.5, I 2, D 0.1, N 20, limits
-# [-0.6, 0.6]).  The scope samples on the same grid.  test_discrete_difference
+# [-0.6, 0.6], x0 0.1).  The scope samples on the same grid.  test_discrete_difference
 # runs the difference equations beside them.
 parameters:
   T: 0.01
@@ -60,6 +60,7 @@ blocks:
     D: 0.1
     N: 20
     limits: [-0.6, 0.6]
+    x0: 0.1
   sc:
     type: scope
     inputs: 8

@@ -5,6 +5,9 @@
 #           after: 0.5 + t until the limit at 1.5; the integral clamped
 #           there (anti-windup), so at t = 3 the output drops to
 #           -0.5 + 1.5 = 1 and falls as 4 - t to the lower limit at 6
+#   sampled pid P 0, I 2, D 1, N 5, x0 0.25 on e = sin t (it feeds e
+#           through for its D term alone): 2 (1.25 - cos t) + 5 (sin t - f),
+#           f = 5/26 (5 sin t - cos t + e^(-5 t)) the filtered e
 simulation:
   stop: 8
   rtol: 1e-10
@@ -36,12 +39,19 @@ blocks:
     P: 0.5
     I: 1
     limits: [-2, 2]
+  sampled:
+    type: pid
+    P: 0
+    I: 2
+    D: 1
+    N: 5
+    x0: 0.25
   sc:
     type: scope
-    inputs: 3
+    inputs: 4
 connections:
   - from: s
-    to: slope
+    to: [slope, sampled]
   - from: one
     to: ctl
   - from: e
@@ -52,3 +62,5 @@ connections:
     to: sc.2
   - from: held
     to: sc.3
+  - from: sampled
+    to: sc.4
