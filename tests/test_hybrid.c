@@ -155,7 +155,8 @@ void test_hybrid_saturation(void)
 /* ---- |sin t| --------------------------------------------------------------- */
 
 /* The integral of |sin t| over [0, 10 pi] is 20 (1e-9); the nine kinks
-   inside are events at k pi (1e-9), alternately falling and rising. */
+   inside are events at k pi (1e-9), alternately falling and rising; the
+   integral of |t^2 / 2| over [0, 10] is 1000 / 6 (1e-9 relative). */
 void test_hybrid_abs_sine(void)
 {
     int rc;
@@ -169,6 +170,12 @@ void test_hybrid_abs_sine(void)
                     1e-9);
     /* never negative: the mode follows the sign of sin t from the start */
     CHECK(RESULT(r, "sc", "a", "min") >= 0);
+    bs_results_free(r);
+    /* t^2 / 2 leaves 0 with a zero slope: abs starts in its + mode */
+    r = bs_test_run_memory("tests/models/hybrid_abs_parabola.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    CHECK(RESULT(r, "sc", "flat", "min") >= 0);
+    CHECK_CLOSE(RESULT(r, "sc", "flat_area", "final"), 1000.0 / 6, 1e-9, 0);
     bs_results_free(r);
 }
 
