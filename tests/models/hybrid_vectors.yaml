@@ -1,7 +1,8 @@
 # Vector inputs through the switching blocks (test_hybrid_vectors): v =
-# [sin t, 2 cos t], a control [sin t, 0.5] whose second element sits on
-# the threshold 0.5, clipped, switched by > and by >= (in3 a scalar 0)
-# and the max of v and 0.5; each integrated element by element.
+# [sin t, 2 cos t] clipped; switched by >= and by !=0 under the control
+# [sin t, 0.5], whose second element sits on the threshold 0.5, and by >
+# under the scalar control 0.5 (on the threshold: in3 everywhere), in3 a
+# scalar 0; and the max of v and 0.5; each integrated element by element.
 simulation:
   stop: 6
   rtol: 1e-12
@@ -37,6 +38,9 @@ blocks:
   ge:
     type: switch
     threshold: 0.5
+  ne:
+    type: switch
+    criterion: "!=0"
   top:
     type: min_max
     function: max
@@ -48,22 +52,24 @@ blocks:
     type: integrator
   top_area:
     type: integrator
+  ne_area:
+    type: integrator
   sc:
     type: scope
-    inputs: 4
+    inputs: 5
 connections:
   - from: s
     to: [v.1, control.1]
   - from: c2
     to: v.2
   - from: half
-    to: control.2
+    to: [control.2, gt.control]
   - from: v
-    to: [clip, gt.in1, ge.in1, top.1]
+    to: [clip, gt.in1, ge.in1, ne.in1, top.1]
   - from: control
-    to: [gt.control, ge.control]
+    to: [ge.control, ne.control]
   - from: zero
-    to: [gt.in3, ge.in3]
+    to: [gt.in3, ge.in3, ne.in3]
   - from: half
     to: top.2
   - from: clip
@@ -82,3 +88,7 @@ connections:
     to: sc.3
   - from: top_area
     to: sc.4
+  - from: ne
+    to: ne_area
+  - from: ne_area
+    to: sc.5
