@@ -132,7 +132,9 @@ def copy_tree(dst):
         os.makedirs(os.path.dirname(target), exist_ok=True)
         if not os.path.exists(target) or open(target, "rb").read() != open(
                 os.path.join(ROOT, name), "rb").read():
-            shutil.copy2(os.path.join(ROOT, name), target)
+            # a new mtime, so that ninja rebuilds what changed even when the
+            # copy's object is newer (a run interrupted inside a mutation)
+            shutil.copy(os.path.join(ROOT, name), target)
 
 
 def test_names(src):
