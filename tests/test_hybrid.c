@@ -336,7 +336,8 @@ void test_hybrid_vectors(void)
 /* ---- Filters and controllers -------------------------------------------------------- */
 
 /* derivative: sin t through s/(tau s + 1) from rest is (sin t - x)/tau,
-   x = (sin t - tau cos t + tau e^(-t/tau))/(1 + tau^2), 1e-7; pid on
+   x = (sin t - tau cos t + tau e^(-t/tau))/(1 + tau^2), 1e-7, and from
+   x0 = 0.5, x + 0.5 e^(-t/tau); pid on
    e = 1: 0.5 + t + 10 e^(-5t), 1e-7; the clamped pid (see the model):
    piecewise linear, 1e-9, its limits met at 1.5 and 6 (events, 1e-9) --
    without anti-windup it would still be at 2 at t = 3.2; a pid from
@@ -353,6 +354,8 @@ void test_hybrid_filters(void)
         double t = times[i];
         double x = (sin(t) - tau * cos(t) + tau * exp(-t / tau)) / (1 + tau * tau);
         CHECK_CLOSE(TABLE_AT(r, "sc", "slope", t), (sin(t) - x) / tau, 0, 1e-7);
+        CHECK_CLOSE(TABLE_AT(r, "sc", "settling", t), (sin(t) - x - 0.5 * exp(-t / tau)) / tau,
+                    0, 1e-7);
         CHECK_CLOSE(TABLE_AT(r, "sc", "ctl", t), 0.5 + t + 10 * exp(-5 * t), 0, 1e-7);
         double held = t < 1.5 ? 0.5 + t : t < 3 ? 2 : t < 6 ? 4 - t : -2;
         CHECK_CLOSE(TABLE_AT(r, "sc", "held", t), held, 0, 1e-9);

@@ -1,5 +1,6 @@
 # Continuous controllers and filters (test_hybrid_filters):
 #   slope   derivative of sin t through s/(0.1 s + 1), from rest
+#   settling the same from a filter state x0 = 0.5: 0.5 e^(-10 t) more in x
 #   ctl     pid P 0.5, I 1, D 2, N 5 on e = 1: 0.5 + t + 10 e^(-5 t)
 #   held    pid P 0.5, I 1 with limits [-2, 2] on e = 1 until t = 3, -1
 #           after: 0.5 + t until the limit at 1.5; the integral clamped
@@ -20,6 +21,10 @@ blocks:
   slope:
     type: derivative
     time_constant: 0.1
+  settling:
+    type: derivative
+    time_constant: 0.1
+    x0: 0.5
   one:
     type: constant
     value: 1
@@ -48,10 +53,10 @@ blocks:
     x0: 0.25
   sc:
     type: scope
-    inputs: 4
+    inputs: 5
 connections:
   - from: s
-    to: [slope, sampled]
+    to: [slope, sampled, settling]
   - from: one
     to: ctl
   - from: e
@@ -64,3 +69,5 @@ connections:
     to: sc.3
   - from: sampled
     to: sc.4
+  - from: settling
+    to: sc.5
