@@ -8,13 +8,21 @@
 #           -0.5 + 1.5 = 1 and falls as 4 - t to the lower limit at 6
 #   sampled pid P 0, I 2, D 1, N 5, x0 0.25 on e = sin t (it feeds e
 #           through for its D term alone): 2 (1.25 - cos t) + 5 (sin t - f),
-#           f = 5/26 (5 sin t - cos t + e^(-5 t)) the filtered e
+#           f = 5/26 (5 sin t - cos t + e^(-5 t)) the filtered e; listed
+#           first, so that only its feedthrough puts it after the sine
 simulation:
   stop: 8
   rtol: 1e-10
   atol: 1e-12
   output_interval: 0.01
 blocks:
+  sampled:
+    type: pid
+    P: 0
+    I: 2
+    D: 1
+    N: 5
+    x0: 0.25
   s:
     type: sine
     frequency: 1
@@ -44,13 +52,6 @@ blocks:
     P: 0.5
     I: 1
     limits: [-2, 2]
-  sampled:
-    type: pid
-    P: 0
-    I: 2
-    D: 1
-    N: 5
-    x0: 0.25
   sc:
     type: scope
     inputs: 5
