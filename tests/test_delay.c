@@ -61,6 +61,31 @@ void test_delay_step(void)
     bs_results_free(r);
 }
 
+/* A zero delay outputs its input (2t, exactly, at every output time: its
+   driver is computed first); a delay of 0.5 with initial 0.25 shows 0.25
+   before 0.5 and 2 (t - 0.5) after (1e-9: the history interpolates the
+   recorded ramp). */
+void test_delay_zero_initial(void)
+{
+    int rc;
+    bs_error err;
+    bs_results *r = bs_test_run_memory("tests/models/delay_zero_initial.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    const bs_table *tb = r ? bs_results_find_table(r, "sc") : NULL;
+    int now = tb ? bs_table_column(tb, "now") : -1, late = tb ? bs_table_column(tb, "late") : -1;
+    CHECK(now > 0 && late > 0 && bs_table_rows(tb) == 201);
+    double worst_now = 0, worst_late = 0;
+    for (long i = 0; now > 0 && late > 0 && i < bs_table_rows(tb); i++) {
+        const double *row = bs_table_data(tb) + i * bs_table_columns(tb);
+        worst_now = fmax(worst_now, fabs(row[now] - 2 * row[0]));
+        double want = row[0] < 0.5 ? 0.25 : 2 * (row[0] - 0.5);
+        worst_late = fmax(worst_late, fabs(row[late] - want));
+    }
+    CHECK(worst_now == 0);
+    CHECK_CLOSE(worst_late, 0, 0, 1e-9);
+    bs_results_free(r);
+}
+
 /* Figure 11 with y2 = y1(t - tau), y2' = y1'(t - tau), tau = (l1+l2)/V:
    once the rear wheel is on the road, the steady amplitudes of the
    phase-shifted sine (reference c3000.X_ss_amp_m, c3000.Theta_ss_amp_rad

@@ -59,6 +59,7 @@ X(test_discrete_multirate)
 /* transport delays: test_delay.c */
 X(test_delay_sine)
 X(test_delay_step)
+X(test_delay_zero_initial)
 X(test_delay_suspension)
 X(test_delay_settled_start)
 
