@@ -192,6 +192,33 @@ void test_discrete_no_drift(void)
     bs_results_free(r);
 }
 
+/* ---- A loop and a vector ------------------------------------------------------------ */
+
+/* At output j (t = 0.05 j) the last hit is k = j / 2: the counter shows k
+   and the hold [0.1 k, 3] (the clock at the hit, k T; 1e-12). */
+void test_discrete_counter(void)
+{
+    int rc, stride = 0, count, first, second;
+    long rows = 0;
+    bs_error err;
+    bs_results *r = bs_test_run_memory("tests/models/discrete_counter.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    const double *d = column(r, "sc", "count", &stride, &rows, &count);
+    column(r, "sc", "hold[1]", &stride, &rows, &first);
+    column(r, "sc", "hold[2]", &stride, &rows, &second);
+    CHECK(rows == 21);
+    double worst = 0;
+    for (long j = 0; d && first > 0 && second > 0 && j < rows; j++) {
+        const double *row = d + j * stride;
+        long k = j / 2;
+        worst = fmax(worst, fabs(row[count] - (double)k));
+        worst = fmax(worst, fabs(row[first] - 0.1 * (double)k));
+        worst = fmax(worst, fabs(row[second] - 3));
+    }
+    CHECK_CLOSE(worst, 0, 0, 1e-12);
+    bs_results_free(r);
+}
+
 /* ---- Several rates ------------------------------------------------------------------ */
 
 /* A 10 ms hold of t into a unit delay hit every 25 ms from 5 ms (x0 -1),

@@ -55,6 +55,7 @@ X(test_discrete_difference)
 X(test_discrete_zoh_loop)
 X(test_discrete_no_drift)
 X(test_discrete_multirate)
+X(test_discrete_counter)
 
 /* transport delays: test_delay.c */
 X(test_delay_sine)
