@@ -50,7 +50,6 @@
 #include <string.h>
 
 #include <fftw3.h>
-#include <pthread.h>
 
 #include "blocksim/block.h"
 
@@ -123,22 +122,21 @@ static bs_dl_library fftw_library = {
 };
 
 /* FFTW's planner is not thread-safe (fftw_execute is): runs of a model on
-   several threads plan and destroy plans one at a time. */
-static pthread_mutex_t planner = PTHREAD_MUTEX_INITIALIZER;
-
+   several threads, and every other user of FFTW, plan and destroy plans
+   one at a time, under the loader's one lock for such calls. */
 static fftw_plan plan_r2c(long n, double *in, fftw_complex *out)
 {
-    pthread_mutex_lock(&planner);
+    bs_dl_serial_begin();
     fftw_plan p = fftw.plan_r2c((int)n, in, out, FFTW_ESTIMATE);
-    pthread_mutex_unlock(&planner);
+    bs_dl_serial_end();
     return p;
 }
 
 static void destroy_plan(fftw_plan p)
 {
-    pthread_mutex_lock(&planner);
+    bs_dl_serial_begin();
     fftw.destroy_plan(p);
-    pthread_mutex_unlock(&planner);
+    bs_dl_serial_end();
 }
 
 /* ---- Setup: check the parameters ----------------------------------------- */

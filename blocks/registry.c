@@ -14,7 +14,9 @@ extern const bs_block_type bs_constant_block, bs_step_block, bs_sine_block,
     bs_zero_order_hold_block, bs_unit_delay_block, bs_discrete_integrator_block,
     bs_discrete_transfer_function_block, bs_discrete_state_space_block,
     bs_transport_delay_block, bs_min_max_block, bs_switch_block, bs_coulomb_friction_block,
-    bs_derivative_block, bs_pid_block, bs_discrete_pid_block, bs_stop_block;
+    bs_derivative_block, bs_pid_block, bs_discrete_pid_block, bs_stop_block,
+    bs_ramp_block, bs_pulse_block, bs_chirp_block, bs_lookup_table_block, bs_from_csv_block,
+    bs_white_noise_block, bs_road_bump_block, bs_road_iso8608_block;
 
 const bs_block_type *const bs_block_types[] = {
     /* sources */
@@ -22,10 +24,19 @@ const bs_block_type *const bs_block_types[] = {
     &bs_step_block,
     &bs_sine_block,
     &bs_clock_block,
+    &bs_ramp_block,
+    &bs_pulse_block,
+    &bs_chirp_block,
+    &bs_from_csv_block,
+    &bs_white_noise_block,
+    &bs_road_bump_block,
+    &bs_road_iso8608_block,
     /* math */
     &bs_gain_block,
     &bs_sum_block,
     &bs_product_block,
+    /* lookup tables */
+    &bs_lookup_table_block,
     /* discontinuities (zero crossings) */
     &bs_saturation_block,
     &bs_dead_zone_block,

@@ -24,6 +24,9 @@ _Static_assert(sizeof(void *) == sizeof(void (*)(void)),
                "a function pointer is the size of a void *");
 
 static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
+/* bs_dl_serial_begin's: apart from `lock`, so that a caller holding it
+   may still open a library */
+static pthread_mutex_t serial = PTHREAD_MUTEX_INITIALIZER;
 
 static void load(bs_dl_library *lib)
 {
@@ -62,4 +65,14 @@ int bs_dl_open(bs_dl_library *lib, bs_error *err)
     if (open)
         return 0;
     return bs_error_set(err, BS_E_IO, "", 0, 0, "%s", lib->why);
+}
+
+void bs_dl_serial_begin(void)
+{
+    pthread_mutex_lock(&serial);
+}
+
+void bs_dl_serial_end(void)
+{
+    pthread_mutex_unlock(&serial);
 }

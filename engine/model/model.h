@@ -30,7 +30,8 @@ typedef struct {
     bs_mark mark;              /* where the wire was written                 */
 } bs_driver;
 
-/* The hybrid parts of a block (most blocks have none: NULL). */
+/* The hybrid parts of a block, and what its setup kept (most blocks have
+   none of either: NULL). */
 typedef struct {
     double sample_offset;      /* discrete: hits at offset + k * period      */
     int discrete;              /* output() and update() only at its hits     */
@@ -38,6 +39,10 @@ typedef struct {
     int n_zc;                  /* zero-crossing functions                    */
     int n_modes;               /* discrete modes                             */
     signed char *zc_direction; /* per function: +1 rising, -1 falling, 0 both */
+    const void *kept;          /* what setup kept for the runs (bs_setup_keep),
+                                  in the model's arena; last, since
+                                  bs_model_same_structure compares the
+                                  fields before zc_direction             */
 } bs_block_hybrid;
 
 struct bs_block {

@@ -238,6 +238,39 @@ int bs_setup_error(bs_setup *s, const bs_value *at, const char *fmt, ...)
                          msg);
 }
 
+/* ---- Files a block reads, what it keeps ---------------------------------- */
+
+int bs_setup_path(bs_setup *s, const bs_value *at, const char *name, char *buf, size_t size)
+{
+    const char *from = bs_block_file(s->b);
+    const char *slash = strrchr(from, '/');
+    int dir = name[0] == '/' || !slash ? 0 : (int)(slash - from) + 1;
+    int n = snprintf(buf, size, "%.*s%s", dir, from, name);
+    if (n < 0 || (size_t)n >= size)
+        return bs_setup_error(s, at, "the path of '%s' is too long", name);
+    return 0;
+}
+
+void *bs_setup_keep(bs_setup *s, size_t bytes, const char *what)
+{
+    bs_block_hybrid *h = hybrid(s);
+    if (!h) {
+        bs_error_set(s->err, BS_E_NOMEM, s->m->path, 0, 0, "out of memory");
+        return NULL;
+    }
+    if (bs_model_budget(s->m, s->b, (double)bytes, what, s->err)) {
+        bs_block_explain(s->b, s->err);
+        return NULL;
+    }
+    void *p = bs_arena_alloc(&s->m->arena, bytes ? bytes : 1);
+    if (!p) {
+        bs_error_set(s->err, BS_E_NOMEM, s->m->path, 0, 0, "out of memory for %s", what);
+        return NULL;
+    }
+    h->kept = p;
+    return p;
+}
+
 /* ---- Wires --------------------------------------------------------------- */
 
 /* A port as written: a name, or a 1-based number; NULL means the only port. */

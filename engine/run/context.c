@@ -17,6 +17,11 @@ double bs_run_dt(const bs_ctx *c) { return c->block->model->sim.dt; }
 const char *bs_block_name(const bs_ctx *c) { return c->block->name; }
 int bs_run_partial(const bs_ctx *c) { return c->sim && c->sim->partial; }
 
+const void *bs_block_kept(const bs_ctx *c)
+{
+    return c->block->hybrid ? c->block->hybrid->kept : NULL;
+}
+
 double bs_run_steady_fraction(const bs_ctx *c)
 {
     return c->block->model->sim.steady_fraction;

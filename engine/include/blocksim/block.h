@@ -163,6 +163,36 @@ BS_API int bs_setup_elementwise(bs_setup *s);
 BS_API int bs_setup_error(bs_setup *s, const bs_value *at, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
+/* ---- Setup: files a block reads, and what it keeps for its runs -----------
+ *
+ * A block whose parameters name a file to read (a time series) reads it
+ * in setup, so that a missing file or a bad row is an error when the
+ * model is loaded, at the parameter that names it, and keeps what it read
+ * with the model: the runs read it (bs_block_kept), never the file again,
+ * and never write it (a model is shared by the runs made from it). */
+
+/* The path of the file `name` as written in the block's model file:
+   relative to the directory of the file the block is written in (a
+   sub-diagram's, for a block inside one), an absolute name as it is.
+   0, or -1 with the error recorded at `at` when it does not fit. */
+BS_API int bs_setup_path(bs_setup *s, const bs_value *at, const char *name, char *buf,
+                         size_t size);
+/* `bytes` of zeroed memory that the model owns (freed with it), held to
+   simulation.memory_limit (`what` says what it is for, in the message);
+   the block's kept pointer from now on.  NULL after recording an error. */
+BS_API void *bs_setup_keep(bs_setup *s, size_t bytes, const char *what);
+/* (bs_block_kept, below, gives it back to the runs.) */
+
+/* ---- Random numbers for sources -------------------------------------------
+ *
+ * Counter-based: the k-th number of a seed is a function of (seed, k)
+ * alone (splitmix64's mixing of both, twice), so a source that draws the
+ * k-th value at its k-th hit gives the same run bit for bit whatever the
+ * order, the number of calls or the thread, and output() stays pure. */
+BS_API double bs_random_uniform(unsigned long long seed, unsigned long long k); /* in (0, 1) */
+/* A standard normal deviate (Box-Muller on numbers 2k and 2k + 1). */
+BS_API double bs_random_normal(unsigned long long seed, unsigned long long k);
+
 /* ---- Run-time context ---------------------------------------------------- */
 
 typedef struct bs_block bs_block; /* the model's record of this block       */
@@ -202,6 +232,9 @@ BS_API const char *bs_block_name(const bs_ctx *c);
    with "[k]" (1-based) appended when that port is wider than 1. */
 BS_API void bs_input_label(const bs_ctx *c, int port, int k, char *buf, size_t size);
 BS_API int bs_run_partial(const bs_ctx *c);        /* finish: the run did not complete */
+/* What setup kept (bs_setup_keep), or NULL: in any phase, and in the
+   slots valid after load (signal_label). */
+BS_API const void *bs_block_kept(const bs_ctx *c);
 
 /* The run's memory budget (simulation.memory_limit): a block about to
    allocate big buffers (samples, histories) asks first.  0, or -1 after

@@ -49,4 +49,10 @@ typedef struct {
    the same answer every time after the first. */
 BS_API int bs_dl_open(bs_dl_library *lib, bs_error *err);
 
+/* One process-wide lock around the calls a library says are not
+   thread-safe, whoever makes them: FFTW's planner (every plan made or
+   destroyed, by the psd block, the ISO 8608 road or anything else). */
+BS_API void bs_dl_serial_begin(void);
+BS_API void bs_dl_serial_end(void);
+
 #endif
