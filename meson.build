@@ -14,8 +14,12 @@ if get_option('fuzz')
   endif
   add_project_arguments('-fsanitize=fuzzer-no-link', language : 'c')
 endif
+# Tables (a block's parameters, a command's options) are written
+# positionally and leave their trailing optional fields out (a parameter's
+# `choices`), which -Wextra's missing-field-initializers would refuse.
 add_project_arguments('-D_POSIX_C_SOURCE=200809L', '-Wshadow', '-Wstrict-prototypes',
-                      '-Wmissing-prototypes', '-Wno-unused-parameter', language : 'c')
+                      '-Wmissing-prototypes', '-Wno-unused-parameter',
+                      '-Wno-missing-field-initializers', language : 'c')
 
 m_dep = cc.find_library('m')
 threads_dep = dependency('threads')
@@ -98,6 +102,11 @@ engine_src = files(
 
 blocks_src = files(
   'blocks/registry.c',
+  # what a family of blocks shares (not block types: registry.c lists none)
+  'blocks/family_lti.c',
+  'blocks/family_modes.c',
+  'blocks/family_pid.c',
+  'blocks/family_states.c',
   'blocks/constant.c',
   'blocks/step.c',
   'blocks/sine.c',

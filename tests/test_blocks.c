@@ -125,6 +125,23 @@ void test_blocks_override(void)
     for (size_t i = 0; i < sizeof times / sizeof times[0]; i++)
         CHECK_CLOSE(at(c, "lag", times[i]), 1 - exp(-times[i] / 0.25), 0, 1e-7);
     bs_csv_free(c);
+    /* the last override of a name wins: in one list, and over the base
+       model's in bs_model_with_overrides (tau = 1: 1 - exp(-t)) */
+    const char *const twice[] = {"tau=3", "tau=0.25", NULL};
+    bs_model *base = bs_test_load("tests/models/blocks_lag.yaml", twice);
+    double tau = NAN;
+    CHECK(base && bs_model_parameter(base, "tau", &tau) == 0 && tau == 0.25);
+    bs_override one = {"tau", "1"};
+    bs_error err;
+    bs_model *m = base ? bs_model_with_overrides(base, &one, 1, &err) : NULL;
+    CHECK(m && bs_model_parameter(m, "tau", &tau) == 0 && tau == 1);
+    bs_run_options opt = bs_test_options("blocks_override_again");
+    bs_results *r = NULL;
+    CHECK(m && bs_model_run(m, &opt, &r, &err) == 0);
+    CHECK_CLOSE(RESULT(r, "sc", "lag", "final"), 1 - exp(-4.0), 0, 1e-7);
+    bs_results_free(r);
+    bs_model_free(m);
+    bs_model_free(base);
 }
 
 /* (s + 2)/(s + 1), unit step at 0: 2 - exp(-t), so 1 at t = 0 through the
@@ -137,6 +154,27 @@ void test_blocks_proper_tf(void)
     const double times[] = {0, 0.01, 0.5, 1, 2, 4};
     for (size_t i = 0; i < sizeof times / sizeof times[0]; i++)
         CHECK_CLOSE(at(c, "g", times[i]), 2 - exp(-times[i]), 0, 1e-7);
+    bs_csv_free(c);
+}
+
+/* Denominators that are not monic, and initial states (the model's
+   comment derives each closed form).  1e-7 absolute, as for every
+   integrated signal; y(0) of g1 is b0/a0 = 1/2 through the feedthrough
+   alone (b0 not divided by a0 would give 2, a0 forgotten in the lag 3/2). */
+void test_blocks_tf_nonmonic(void)
+{
+    bs_csv *c = run_model("blocks_tf_nonmonic", NULL, "blocks_tf_nonmonic");
+    if (!c)
+        return;
+    CHECK(bs_csv_rows(c) == 401);
+    const double times[] = {0, 0.01, 0.5, 1, 2, 4};
+    for (size_t i = 0; i < sizeof times / sizeof times[0]; i++) {
+        double t = times[i];
+        CHECK_CLOSE(at(c, "g1", t), 0.5 + (1 - exp(-t / 2)), 0, 1e-7);
+        CHECK_CLOSE(at(c, "g2", t), 2 - 3 * exp(-t / 2) + exp(-t), 0, 1e-7);
+        CHECK_CLOSE(at(c, "g3", t), 2 * (2 * exp(-t) - exp(-2 * t)), 0, 1e-7);
+        CHECK_CLOSE(at(c, "g4", t), 3 * exp(-t), 0, 1e-7);
+    }
     bs_csv_free(c);
 }
 
@@ -180,6 +218,35 @@ void test_blocks_mass_spring_ss(void)
     for (size_t i = 0; i < sizeof times / sizeof times[0]; i++) {
         CHECK_CLOSE(at(c, "ss[1]", times[i]), spring_x(times[i]), 0, 1e-7);
         CHECK_CLOSE(at(c, "ss[2]", times[i]), spring_v(times[i]), 0, 1e-7);
+    }
+    bs_csv_free(c);
+}
+
+/* ---- Vectors ----------------------------------------------------------------- */
+
+/* Integrators of width 3 and 2 (x0 per element, and one x0 for all) and
+   a width-2 integrator in feedback through a diagonal gain: each element
+   its own closed form (the model's comment), and one through a scalar
+   gain.  1e-7 absolute. */
+void test_blocks_vector_integrator(void)
+{
+    bs_csv *c = run_model("blocks_vector_integrator", NULL, "blocks_vector_integrator");
+    if (!c)
+        return;
+    CHECK(bs_csv_cols(c) == 1 + 3 + 2 + 2 + 2);
+    CHECK(bs_csv_rows(c) == 201);
+    const double times[] = {0, 0.37, 1, 2};
+    for (size_t i = 0; i < sizeof times / sizeof times[0]; i++) {
+        double t = times[i];
+        CHECK_CLOSE(at(c, "ramp[1]", t), 1 + t, 0, 1e-7);
+        CHECK_CLOSE(at(c, "ramp[2]", t), 2 - t, 0, 1e-7);
+        CHECK_CLOSE(at(c, "ramp[3]", t), 3 + 0.5 * t, 0, 1e-7);
+        CHECK_CLOSE(at(c, "fan[1]", t), 5 + 2 * t, 0, 1e-7);
+        CHECK_CLOSE(at(c, "fan[2]", t), 5 + 3 * t, 0, 1e-7);
+        CHECK_CLOSE(at(c, "decay[1]", t), exp(-t), 0, 1e-7);
+        CHECK_CLOSE(at(c, "decay[2]", t), -2 * exp(-2 * t), 0, 1e-7);
+        CHECK_CLOSE(at(c, "shrink[1]", t), 2 * exp(-t / 2), 0, 1e-7);
+        CHECK_CLOSE(at(c, "shrink[2]", t), -4 * exp(-t / 2), 0, 1e-7);
     }
     bs_csv_free(c);
 }
