@@ -61,6 +61,16 @@ X(test_delay_step)
 X(test_delay_suspension)
 X(test_delay_settled_start)
 
+/* sources (issue 8): test_sources.c */
+X(test_sources_edges)
+X(test_sources_pulse_no_drift)
+X(test_sources_lookup)
+X(test_sources_csv)
+X(test_sources_csv_distance)
+X(test_sources_white_noise)
+X(test_sources_bump)
+X(test_sources_iso8608)
+
 /* sinks (scope, psd): test_sinks.c */
 X(test_sinks_periodogram)
 X(test_sinks_welch)

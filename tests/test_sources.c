@@ -1,0 +1,397 @@
+/*
+ * test_sources.c -- the sources of issue 8 against closed forms and
+ * independent truth: ramp, pulse, chirp, lookup_table, from_csv,
+ * white_noise, road_bump and road_iso8608.
+ *
+ * The models are tests/models/sources_*.yaml, run in memory.
+ * Tolerances: 1e-12 where the test computes what the block computes in
+ * another order (a ramp, a chirp's phase, a table's line); 1e-8 on
+ * integrals the solver makes at rtol 1e-10 (every corner a time event
+ * or a zero crossing, so no step straddles one: a smeared corner would be
+ * off by 1e-3 or more); 0 or 1e-14 on event times, which are computed
+ * from whole numbers and must not drift; statistical bounds (stated at
+ * each) for the noise and the random road.
+ */
+#include <math.h>
+#include <string.h>
+
+#include "test.h"
+#include "util.h"
+
+static const double pi = 3.14159265358979323846;
+
+/* Column `label` of table `block`, with its stride and row count. */
+static const double *column(const bs_results *r, const char *block, const char *label,
+                            int *stride, long *rows, int *col)
+{
+    const bs_table *t = r ? bs_results_find_table(r, block) : NULL;
+    *col = t ? bs_table_column(t, label) : -1;
+    if (*col < 0) {
+        bs_test_fail(__FILE__, __LINE__, "no column '%s' in table '%s'", label, block);
+        *rows = 0;
+        return NULL;
+    }
+    *stride = bs_table_columns(t);
+    *rows = bs_table_rows(t);
+    return bs_table_data(t);
+}
+
+/* The largest |column - want(t)| over the table's rows. */
+static double worst_error(const bs_results *r, const char *block, const char *label,
+                          double (*want)(double))
+{
+    int stride = 0, col;
+    long rows;
+    const double *d = column(r, block, label, &stride, &rows, &col);
+    double worst = d ? 0 : INFINITY;
+    for (long i = 0; d && i < rows; i++)
+        worst = fmax(worst, fabs(d[i * stride + col] - want(d[i * stride])));
+    return worst;
+}
+
+/* ---- ramp, pulse, chirp ---------------------------------------------------- */
+
+static double ramp(double t) { return t < 0.5 ? 1 : 1 + 2 * (t - 0.5); }
+
+/* chirp 2 sin(0.3 + 2 pi P(tau)) + 0.1, tau = t - 0.5, f 0.5 -> 2 Hz over 2 s */
+static double chirp_phase(double t)
+{
+    double tau = t - 0.5, f0 = 0.5, f1 = 2, T = 2;
+    if (tau < 0)
+        return f0 * tau;
+    if (tau <= T)
+        return f0 * tau + (f1 - f0) * tau * tau / (2 * T);
+    return (f0 + f1) * T / 2 + f1 * (tau - T);
+}
+static double chirp(double t) { return 0.1 + 2 * sin(0.3 + 2 * pi * chirp_phase(t)); }
+
+/* ramp (slope 2 from 1 at t = 0.5), pulses p (3 for 0.25 of each 0.3 s
+   from 0.1) and q (0.5 - 1 for 0.2 s of each 0.7 s), and a chirp, on
+   [0, 3]: values against the closed forms (1e-12), the integrals
+   against 3 + (2.5)^2 = 9.25 (1e-7), 10 pulses x 0.075 s x 3 = 2.25 and
+   1.5 - 5 x 0.2 = 0.5 (1e-8), and every edge at exactly its time. */
+void test_sources_edges(void)
+{
+    int rc;
+    bs_error err;
+    bs_results *r = bs_test_run_memory("tests/models/sources_edges.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    CHECK_CLOSE(worst_error(r, "sc", "r", ramp), 0, 0, 1e-12);
+    CHECK_CLOSE(worst_error(r, "sc", "c", chirp), 0, 0, 1e-12);
+    /* 2.4e-8 off: the restarts at the 26 edges of the run each cost a
+       local error of the growing integral (a corner smeared over one
+       step of 0.01 would be 1e-4 off) */
+    CHECK_CLOSE(RESULT(r, "sc", "ir", "final"), 9.25, 0, 1e-7);
+    CHECK_CLOSE(RESULT(r, "sc", "ip", "final"), 2.25, 0, 1e-8);
+    CHECK_CLOSE(RESULT(r, "sc", "iq", "final"), 0.5, 0, 1e-8);
+    /* the ramp's corner, and the chirp's two, are time events */
+    CHECK(bs_test_event_count(r, "r", -1, 0) == 1 && bs_test_event_time(r, "r", -1, 0, 0) == 0.5);
+    CHECK(bs_test_event_count(r, "c", -1, 0) == 2);
+    CHECK(bs_test_event_time(r, "c", -1, 0, 0) == 0.5 && bs_test_event_time(r, "c", -1, 0, 1) == 2.5);
+    /* p: rises at 0.1 + 0.3 k, falls 0.075 later, k = 0 .. 9 */
+    CHECK(bs_test_event_count(r, "p", -1, 0) == 20);
+    for (int k = 0; k < 10; k++) {
+        CHECK_CLOSE(bs_test_event_time(r, "p", -1, 0, 2 * k), 0.1 + 0.3 * k, 0, 1e-15);
+        CHECK_CLOSE(bs_test_event_time(r, "p", -1, 0, 2 * k + 1), 0.1 + 0.3 * k + 0.075, 0,
+                    1e-15);
+    }
+    /* q is on from the start: its first event is the fall at 0.2 */
+    CHECK_CLOSE(bs_test_event_time(r, "q", -1, 0, 0), 0.2, 0, 1e-15);
+    CHECK(TABLE_AT(r, "sc", "q", 0.1) == -0.5 && TABLE_AT(r, "sc", "q", 0.3) == 0.5);
+    CHECK(TABLE_AT(r, "sc", "p", 0.09) == 0 && TABLE_AT(r, "sc", "p", 0.1) == 3);
+    CHECK(TABLE_AT(r, "sc", "p", 0.17) == 3 && TABLE_AT(r, "sc", "p", 0.18) == 0);
+    bs_results_free(r);
+}
+
+/* 10^4 periods of 0.1 s: edge j is at 0.05 + k 0.1 (+ 0.03), each within
+   one rounding error of that product (no drift: adding up periods would
+   be 1e-10 off by the end), and the duty cycle's integral is exact. */
+void test_sources_pulse_no_drift(void)
+{
+    int rc;
+    bs_error err;
+    bs_results *r = bs_test_run_memory("tests/models/sources_pulse_long.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    long n = bs_test_event_count(r, "p", -1, 0);
+    CHECK(n == 20001);
+    double worst = 0;
+    for (long j = 0; j < n; j++) {
+        double want = 0.05 + (double)(j / 2) * 0.1 + (j % 2 ? 0.3 * 0.1 : 0);
+        worst = fmax(worst, fabs(bs_test_event_time(r, "p", -1, 0, j) - want));
+    }
+    CHECK_CLOSE(worst, 0, 0, 2.5e-13);   /* 2 ulp of 1000 */
+    bs_results_free(r);
+}
+
+/* ---- lookup_table ---------------------------------------------------------- */
+
+/* the two tables of sources_lookup.yaml, by hand */
+static double clipped(double u)
+{
+    if (u < -0.5)
+        return -1;
+    if (u < 0)
+        return -1 + (u + 0.5) * 2;
+    if (u < 0.5)
+        return u * 4;
+    return 2;
+}
+static double clipped_of_sin(double t) { return clipped(sin(t)); }
+static double straight_of_sin(double t) { return 2 * sin(t); }
+
+/* sin t through the tables over one period: values against the hand
+   interpolation (1e-12), the integrals against the closed forms
+   2 pi/3 + 4 - 2 sqrt 3 (clip) and 0 (linear extrapolation: 2 sin t), 1e-8,
+   and each breakpoint crossed a zero crossing at its time (pi/6, 5 pi/6,
+   pi, 7 pi/6, 11 pi/6 for the clipped table: 1e-9). */
+void test_sources_lookup(void)
+{
+    int rc;
+    bs_error err;
+    bs_results *r = bs_test_run_memory("tests/models/sources_lookup.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    CHECK_CLOSE(worst_error(r, "sc", "clipped", clipped_of_sin), 0, 0, 1e-12);
+    CHECK_CLOSE(worst_error(r, "sc", "straight", straight_of_sin), 0, 0, 1e-12);
+    CHECK_CLOSE(RESULT(r, "sc", "i_clipped", "final"), 2 * pi / 3 + 4 - 2 * sqrt(3), 0, 1e-8);
+    CHECK_CLOSE(RESULT(r, "sc", "i_straight", "final"), 0, 0, 1e-8);
+    CHECK_CLOSE(RESULT(r, "sc", "straight", "min"), -2, 0, 1e-4);   /* extrapolated below 0 */
+    const double at[] = {pi / 6, 5 * pi / 6, pi, 7 * pi / 6, 11 * pi / 6};
+    CHECK(bs_test_event_count(r, "clipped", -2, 0) >= 5);
+    for (int i = 0; i < 5; i++)
+        CHECK_CLOSE(bs_test_event_time(r, "clipped", -2, 0, i), at[i], 0, 1e-9);
+    bs_results_free(r);
+}
+
+/* ---- from_csv -------------------------------------------------------------- */
+
+/* tests/models/sources_series.csv: (t, height) */
+static const double series_t[] = {0, 0.5, 1.25, 2, 3}, series_v[] = {1, 2, -1, 0.5, 0.5};
+
+static double series_linear(double t)
+{
+    if (t <= series_t[0])
+        return series_v[0];
+    for (int i = 0; i < 4; i++)
+        if (t < series_t[i + 1])
+            return series_v[i] + (series_v[i + 1] - series_v[i]) * (t - series_t[i]) /
+                                     (series_t[i + 1] - series_t[i]);
+    return series_v[4];
+}
+
+static double series_hold(double t)
+{
+    int i = 0;
+    while (i < 4 && t >= series_t[i + 1])
+        i++;
+    return series_v[i];
+}
+
+/* The file's values linear and held (1e-12 against the hand
+   interpolation), the integrals of both against the trapezoids'
+   1.9375 and the rectangles' 2.25 (1e-8), the rate integrated back to
+   the value, and each sample time a time event. */
+void test_sources_csv(void)
+{
+    int rc;
+    bs_error err;
+    bs_results *r = bs_test_run_memory("tests/models/sources_csv.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    CHECK_CLOSE(worst_error(r, "sc", "lin.value", series_linear), 0, 0, 1e-12);
+    CHECK_CLOSE(worst_error(r, "sc", "held", series_hold), 0, 0, 1e-12);
+    CHECK_CLOSE(RESULT(r, "sc", "i_lin", "final"), 1.9375, 0, 1e-8);
+    CHECK_CLOSE(RESULT(r, "sc", "i_held", "final"), 2.25, 0, 1e-8);
+    CHECK_CLOSE(RESULT(r, "sc", "i_rate", "final"), 0.5, 0, 1e-8);  /* 1 + v(4) - v(0) */
+    CHECK_CLOSE(TABLE_AT(r, "sc", "lin.rate", 1.0), -4, 0, 1e-12);  /* (-1 - 2)/0.75 */
+    for (int i = 1; i < 5; i++)
+        CHECK(bs_test_event_time(r, "held", -1, 0, i - 1) == series_t[i]);
+    bs_results_free(r);
+}
+
+/* A profile in metres along the road at 5 m/s: the samples at x/5 s
+   (0, 0.4, 1, 2 s), linear between them, in the file's mm. */
+void test_sources_csv_distance(void)
+{
+    int rc;
+    bs_error err;
+    bs_results *r = bs_test_run_memory("tests/models/sources_road_csv.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    CHECK_CLOSE(TABLE_AT(r, "sc", "road", 0.2), 2.5, 0, 1e-12);
+    CHECK_CLOSE(TABLE_AT(r, "sc", "road", 0.4), 5, 0, 1e-12);
+    CHECK_CLOSE(TABLE_AT(r, "sc", "road", 0.7), -2.5, 0, 1e-12);
+    CHECK_CLOSE(TABLE_AT(r, "sc", "road", 1.5), -5, 0, 1e-12);
+    CHECK_CLOSE(TABLE_AT(r, "sc", "road", 2.5), 0, 0, 1e-12);
+    CHECK(bs_test_event_time(r, "road", -1, 0, 0) == 0.4);
+    CHECK(bs_test_event_time(r, "road", -1, 0, 1) == 1.0);
+    bs_results_free(r);
+}
+
+/* ---- white_noise ----------------------------------------------------------- */
+
+/* psd 0.02 held 0.01 s, 10^5 values: the same seed twice is the same
+   table bit for bit, another seed another; the values' mean within 4
+   standard errors of 0 (4 sqrt(2/10^5) = 0.018) and their variance
+   within 4 of psd/T = 2 (4 x 2 sqrt(2/10^5) = 0.036); the spectrum
+   sampled at 1/T flat at 2 psd = 0.04: its mean over the bins within 2%
+   and every bin within 40% (Welch over 199 Hann segments: 7% a bin). */
+void test_sources_white_noise(void)
+{
+    int rc, rc2, rc3;
+    bs_error err;
+    const char *const other[] = {"seed=9", NULL};
+    bs_results *a = bs_test_run_memory("tests/models/sources_noise.yaml", NULL, &rc, &err);
+    bs_results *b = bs_test_run_memory("tests/models/sources_noise.yaml", NULL, &rc2, &err);
+    bs_results *c = bs_test_run_memory("tests/models/sources_noise.yaml", other, &rc3, &err);
+    CHECK(rc == 0 && rc2 == 0 && rc3 == 0);
+    const bs_table *ta = a ? bs_results_find_table(a, "sc") : NULL;
+    const bs_table *tb = b ? bs_results_find_table(b, "sc") : NULL;
+    const bs_table *tc = c ? bs_results_find_table(c, "sc") : NULL;
+    CHECK(ta && tb && tc);
+    if (ta && tb && tc) {
+        size_t bytes = (size_t)bs_table_rows(ta) * bs_table_columns(ta) * sizeof(double);
+        CHECK(bs_table_rows(ta) == 200001 && bs_table_rows(tb) == bs_table_rows(ta));
+        CHECK(memcmp(bs_table_data(ta), bs_table_data(tb), bytes) == 0);
+        CHECK(memcmp(bs_table_data(ta), bs_table_data(tc), bytes) != 0);
+        /* the held values: every other row (t = k T) */
+        const double *d = bs_table_data(ta);
+        double sum = 0, sum2 = 0;
+        long n = 0, held_ok = 1;
+        for (long i = 0; i + 1 < bs_table_rows(ta); i += 2, n++) {
+            sum += d[2 * i + 1];
+            sum2 += d[2 * i + 1] * d[2 * i + 1];
+            held_ok &= d[2 * i + 1] == d[2 * (i + 1) + 1];   /* held over T/2 */
+        }
+        double mean = sum / n, variance = sum2 / n - mean * mean;
+        CHECK(n == 100000 && held_ok);
+        CHECK_CLOSE(mean, 0, 0, 0.018);
+        CHECK_CLOSE(variance, 2, 0, 0.036);
+    }
+    const bs_table *sp = a ? bs_results_find_table(a, "spectrum") : NULL;
+    int col = sp ? bs_table_column(sp, "n") : -1;
+    CHECK(col > 0);
+    if (col > 0) {
+        const double *d = bs_table_data(sp);
+        int stride = bs_table_columns(sp);
+        long rows = bs_table_rows(sp);
+        double sum = 0, worst = 0;
+        for (long i = 1; i + 1 < rows; i++) {   /* not DC, not Nyquist */
+            sum += d[i * stride + col];
+            worst = fmax(worst, fabs(d[i * stride + col] / 0.04 - 1));
+        }
+        CHECK_CLOSE(sum / (double)(rows - 2), 0.04, 0.02, 0);
+        CHECK(worst < 0.4);
+    }
+    bs_results_free(a);
+    bs_results_free(b);
+    bs_results_free(c);
+}
+
+/* ---- road_bump ------------------------------------------------------------- */
+
+/* half sine 0.1 m x 2 m from 1 m ahead at 5 m/s; cosine 0.06 x 1.5 from 4 m */
+static double half_sine(double t)
+{
+    double s = 5 * t - 1;
+    return s < 0 || s > 2 ? 0 : 0.1 * sin(pi * s / 2);
+}
+static double rounded(double t)
+{
+    double s = 5 * t - 4;
+    return s < 0 || s > 1.5 ? 0 : 0.03 * (1 - cos(2 * pi * s / 1.5));
+}
+
+/* Heights against the closed forms (1e-12); the areas over V: 2 h L /
+   (pi V) = 0.0254647909 for the half sine, h L / (2 V) = 0.009 for the
+   cosine (1e-10); each rate integrated back to its height (the peak h
+   and the end 0, 1e-8); the wheel meets and leaves the bumps exactly at
+   d/V and (d + L)/V, time events. */
+void test_sources_bump(void)
+{
+    int rc;
+    bs_error err;
+    bs_results *r = bs_test_run_memory("tests/models/sources_bump.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    CHECK_CLOSE(worst_error(r, "sc", "half.height", half_sine), 0, 0, 1e-12);
+    CHECK_CLOSE(worst_error(r, "sc", "round.height", rounded), 0, 0, 1e-12);
+    CHECK_CLOSE(RESULT(r, "sc", "half_area", "final"), 2 * 0.1 * 2 / (pi * 5), 0, 1e-10);
+    CHECK_CLOSE(RESULT(r, "sc", "round_area", "final"), 0.06 * 1.5 / (2 * 5), 0, 1e-10);
+    CHECK_CLOSE(RESULT(r, "sc", "half_from_rate", "max"), 0.1, 0, 1e-8);
+    CHECK_CLOSE(RESULT(r, "sc", "half_from_rate", "final"), 0, 0, 1e-8);
+    CHECK_CLOSE(RESULT(r, "sc", "round_from_rate", "max"), 0.06, 0, 1e-8);
+    CHECK_CLOSE(RESULT(r, "sc", "round_from_rate", "final"), 0, 0, 1e-8);
+    CHECK_CLOSE(RESULT(r, "sc", "half.rate", "max"), pi * 0.1 * 5 / 2, 0, 1e-12);
+    CHECK(bs_test_event_count(r, "half", -1, 0) == 2 && bs_test_event_count(r, "round", -1, 0) == 2);
+    CHECK(bs_test_event_time(r, "half", -1, 0, 0) == 1.0 / 5);
+    CHECK(bs_test_event_time(r, "half", -1, 0, 1) == 3.0 / 5);
+    CHECK(bs_test_event_time(r, "round", -1, 0, 0) == 4.0 / 5);
+    CHECK(bs_test_event_time(r, "round", -1, 0, 1) == 5.5 / 5);
+    bs_results_free(r);
+}
+
+/* ---- road_iso8608 ---------------------------------------------------------- */
+
+/* Class C (Gd(n0) = 256e-6 m^3) at V = 50 km/h for 600 s.  In time the
+   one-sided PSD is G(f) = Gd(f/V)/V.  The Welch estimate (58 Hann
+   segments of 4096 samples at 200 Hz: a Gaussian road's estimate
+   scatters by 1/sqrt(58 / 1.05) = 13% a bin) against it over n = 0.02 ..
+   2.5 cycles/m: every bin within 4 of those (54%), the mean ratio over
+   the 706 bins (about 350 independent ones) within 3 of theirs (2%).
+   The profile's rms against sqrt of the integral of Gd over the band,
+   Gd(n0) n0^2 (1/n_min - 1/n_max) (0.5%: the harmonics every 1.2e-4
+   cycles/m are a Riemann sum of it), and the height the scope saw
+   against the profile's (the run covers the profile once: 1%, the
+   interpolation and the grid).  Then a short run: the rate integrated
+   back to the height, 1e-8. */
+void test_sources_iso8608(void)
+{
+    int rc;
+    bs_error err;
+    bs_results *r = bs_test_run_memory("tests/models/sources_iso8608.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    const double V = 50 / 3.6, gd0 = 256e-6, n0 = 0.1;
+    const bs_table *sp = r ? bs_results_find_table(r, "spectrum") : NULL;
+    int col = sp ? bs_table_column(sp, "road.height") : -1;
+    CHECK(col > 0);
+    if (col > 0) {
+        const double *d = bs_table_data(sp);
+        int stride = bs_table_columns(sp);
+        double sum = 0, lo = INFINITY, hi = 0;
+        long bins = 0;
+        for (long i = 0; i < bs_table_rows(sp); i++) {
+            double n = d[i * stride] / V;
+            if (n < 0.02 || n > 2.5)
+                continue;
+            double ratio = d[i * stride + col] / (gd0 * pow(n / n0, -2) / V);
+            sum += ratio;
+            lo = fmin(lo, ratio);
+            hi = fmax(hi, ratio);
+            bins++;
+        }
+        CHECK(bins > 700);
+        CHECK_CLOSE(sum / (double)bins, 1, 0.02, 0);
+        CHECK(lo > 0.46 && hi < 1.54);
+        printf("    PSD / ISO 8608 over %ld bins: mean %.4f, min %.3f, max %.3f\n", bins,
+               sum / (double)bins, lo, hi);
+    }
+    double want_rms = sqrt(gd0 * n0 * n0 * (1 / 0.011 - 1 / 2.83));
+    double rms = RESULT(r, "road", NULL, "rms");
+    CHECK_CLOSE(rms, want_rms, 0.005, 0);
+    int stride = 0, hc;
+    long rows;
+    const double *h = column(r, "sc", "road.height", &stride, &rows, &hc);
+    double sum2 = 0;
+    for (long i = 0; h && i + 1 < rows; i++)
+        sum2 += h[i * stride + hc] * h[i * stride + hc];
+    CHECK_CLOSE(sqrt(sum2 / (double)(rows - 1)), rms, 0.01, 0);
+    printf("    rms %.6f m (profile), %.6f m (integral of Gd), %.6f m (the wheel's)\n", rms,
+           want_rms, sqrt(sum2 / (double)(rows - 1)));
+    bs_results_free(r);
+
+    r = bs_test_run_memory("tests/models/sources_iso8608_rate.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    const double *d = column(r, "sc", "road.height", &stride, &rows, &hc);
+    double worst = d ? 0 : INFINITY;
+    for (long i = 0; d && i < rows; i++)
+        worst = fmax(worst, fabs(d[i * stride + hc] - d[hc] - d[i * stride + hc + 1]));
+    CHECK_CLOSE(worst, 0, 0, 1e-8);
+    bs_results_free(r);
+}
