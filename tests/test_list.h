@@ -70,6 +70,9 @@ X(test_sources_csv_distance)
 X(test_sources_white_noise)
 X(test_sources_bump)
 X(test_sources_iso8608)
+X(test_suspension_bump)
+X(test_swap_speed_bump)
+X(test_suspension_random_road)
 
 /* sinks (scope, psd): test_sinks.c */
 X(test_sinks_periodogram)

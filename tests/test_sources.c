@@ -395,3 +395,179 @@ void test_sources_iso8608(void)
     CHECK_CLOSE(worst, 0, 0, 1e-8);
     bs_results_free(r);
 }
+
+/* ---- The student models: the suspension over a bump and a random road ------ */
+
+/* The largest difference between column `label` of table `block` in two
+   runs, at the times of a's rows (b's grid may be finer: a's times must
+   be among b's). */
+static double worst_between(const bs_results *a, const char *block_a, const char *label_a,
+                            const bs_results *b, const char *block_b, const char *label_b)
+{
+    int sa = 0, sb = 0, ca, cb;
+    long ra, rb;
+    const double *da = column(a, block_a, label_a, &sa, &ra, &ca);
+    const double *db = column(b, block_b, label_b, &sb, &rb, &cb);
+    if (!da || !db || ra < 2)
+        return INFINITY;
+    double worst = 0;
+    long j = 0;
+    for (long i = 0; i < ra; i++) {
+        double t = da[i * sa];
+        while (j < rb && db[j * sb] < t - 1e-9)
+            j++;
+        if (j == rb || fabs(db[j * sb] - t) > 1e-9)
+            return INFINITY;
+        worst = fmax(worst, fabs(da[i * sa + ca] - db[j * sb + cb]));
+    }
+    return worst;
+}
+
+/* models/suspension_bump.yaml (the rear road the front one through two
+   transport delays) against the same car with the rear wheel on a
+   road_bump of its own d + l1 + l2 ahead (a swap): bounce and pitch
+   within 1e-6 mm and mrad over the 8 s (1.3e-7 here, of peaks near
+   14); the bump's edges at d/V and (d + L)/V, the rear wheel's tau =
+   (l1 + l2)/V later. */
+void test_suspension_bump(void)
+{
+    bs_results *a = NULL, *b = NULL;
+    int rc = bs_test_run("models/suspension_bump.yaml", NULL, "bump_delay", &a);
+    int rc2 = bs_test_run_with("models/suspension_bump.yaml",
+                               "tests/models/suspension_bump_rear.yaml", NULL, "bump_rear", &b);
+    CHECK(rc == 0 && rc2 == 0);
+    double dx = worst_between(a, "bounce", "x [mm]", b, "bounce", "x [mm]");
+    double dtheta = worst_between(a, "pitch", "theta [mrad]", b, "pitch", "theta [mrad]");
+    CHECK_CLOSE(dx, 0, 0, 1e-6);
+    CHECK_CLOSE(dtheta, 0, 0, 1e-6);
+    printf("    delay against a second bump: %.2g mm, %.2g mrad apart; peaks %.4f mm, "
+           "%.4f mrad\n", dx, dtheta, RESULT(a, "bounce", "x [mm]", "max"),
+           RESULT(a, "pitch", "theta [mrad]", "max"));
+    double v = 20 / 3.6, tau = 2.5 / v;
+    CHECK_CLOSE(bs_test_event_time(a, "y1", -1, 0, 0), 1 / v, 0, 1e-15);
+    CHECK_CLOSE(bs_test_event_time(a, "y1", -1, 0, 1), 2 / v, 0, 1e-15);
+    CHECK_CLOSE(bs_test_event_time(a, "y2dot", -1, 0, 1), 1 / v + tau, 0, 1e-12);
+    CHECK_CLOSE(bs_test_event_time(a, "y2dot", -1, 0, 2), 2 / v + tau, 0, 1e-12);
+    CHECK_CLOSE(bs_test_event_time(b, "rear_road", -1, 0, 0), 3.5 / v, 0, 1e-15);
+    /* both wheels back on the flat: the body comes back to rest */
+    CHECK_CLOSE(RESULT(a, "bounce", "x [mm]", "final"), 0, 0, 1e-3);
+    bs_results_free(a);
+    bs_results_free(b);
+}
+
+/* The swap models/swaps/speed_bump.yaml on models/suspension.yaml: Figure
+   8 (transfer functions, the bump's height) and Figure 11 (equations of
+   motion, its height and rate) agree within 1e-6, and Figure 11 agrees
+   with models/suspension_bump.yaml at its 1 ms grid within 1e-6. */
+void test_swap_speed_bump(void)
+{
+    bs_results *a = NULL, *b = NULL;
+    int rc = bs_test_run_with("models/suspension.yaml", "models/swaps/speed_bump.yaml", NULL,
+                              "swap_bump", &a);
+    int rc2 = bs_test_run("models/suspension_bump.yaml", NULL, "swap_bump_ref", &b);
+    CHECK(rc == 0 && rc2 == 0);
+    CHECK_CLOSE(worst_between(a, "fig8_bounce", "fig8_x [mm]", a, "fig11_bounce",
+                              "fig11_x [mm]"), 0, 0, 1e-6);
+    CHECK_CLOSE(worst_between(a, "fig8_pitch", "fig8_theta [mrad]", a, "fig11_pitch",
+                              "fig11_theta [mrad]"), 0, 0, 1e-6);
+    CHECK_CLOSE(worst_between(b, "bounce", "x [mm]", a, "fig11_bounce", "fig11_x [mm]"), 0, 0,
+                1e-6);
+    CHECK_CLOSE(worst_between(b, "pitch", "theta [mrad]", a, "fig11_pitch",
+                              "fig11_theta [mrad]"), 0, 0, 1e-6);
+    CHECK(bs_results_t_end(a) == 8);
+    bs_results_free(a);
+    bs_results_free(b);
+}
+
+/* The car's response at f Hz to the road with the rear wheel tau behind
+   the front: bounce *x and pitch *theta per metre of road, from the
+   equations of motion (models/suspension.yaml's) solved at s = j 2 pi f
+   by Cramer's rule. */
+static void car_response(double f, double tau, double x[2], double th[2])
+{
+    const double m = 2000, J = 2500, k1 = 30000, k2 = 30000, c1 = 3000, c2 = 3000, l1 = 1,
+                 l2 = 1.5;
+    double w = 2 * pi * f;
+    /* complex numbers as (re, im) pairs, to keep the test in plain C */
+    double a1[2] = {k1, c1 * w}, a2[2] = {k2, c2 * w};
+    double e[2] = {cos(w * tau), -sin(w * tau)};
+    double a2e[2] = {a2[0] * e[0] - a2[1] * e[1], a2[0] * e[1] + a2[1] * e[0]};
+    double M11[2] = {-m * w * w + a1[0] + a2[0], a1[1] + a2[1]};
+    double M12[2] = {-l1 * a1[0] + l2 * a2[0], -l1 * a1[1] + l2 * a2[1]};
+    double M22[2] = {-J * w * w + l1 * l1 * a1[0] + l2 * l2 * a2[0],
+                     l1 * l1 * a1[1] + l2 * l2 * a2[1]};
+    double b1[2] = {a1[0] + a2e[0], a1[1] + a2e[1]};
+    double b2[2] = {-l1 * a1[0] + l2 * a2e[0], -l1 * a1[1] + l2 * a2e[1]};
+#define MUL(p, q) {p[0] * q[0] - p[1] * q[1], p[0] * q[1] + p[1] * q[0]}
+    double d1[2] = MUL(M11, M22), d2[2] = MUL(M12, M12);
+    double det[2] = {d1[0] - d2[0], d1[1] - d2[1]};
+    double n1a[2] = MUL(b1, M22), n1b[2] = MUL(M12, b2);
+    double n2a[2] = MUL(M11, b2), n2b[2] = MUL(M12, b1);
+#undef MUL
+    double nx[2] = {n1a[0] - n1b[0], n1a[1] - n1b[1]};
+    double nt[2] = {n2a[0] - n2b[0], n2a[1] - n2b[1]};
+    double dd = det[0] * det[0] + det[1] * det[1];
+    x[0] = (nx[0] * det[0] + nx[1] * det[1]) / dd;
+    x[1] = (nx[1] * det[0] - nx[0] * det[1]) / dd;
+    th[0] = (nt[0] * det[0] + nt[1] * det[1]) / dd;
+    th[1] = (nt[1] * det[0] - nt[0] * det[1]) / dd;
+}
+
+/* models/suspension_random_road.yaml: class C at 50 km/h for 300 s.  The
+   rms of bounce and pitch (the scopes, over the whole run) against the
+   frequency-domain integral of |H(j 2 pi f)|^2 G(f), G(f) = Gd(f/V)/V,
+   over the band (midpoint rule on 2 10^5 log-spaced points, converged
+   to 1e-6).  For a Gaussian road of this band over 300 s the rms of a
+   run scatters by about 1/sqrt(2 B T), B ~ 1 Hz the body's band: 4%;
+   the road here has each harmonic's variance exactly (random phases
+   only), so a run that covers the profile once is off by its start
+   transient only (0.3% and 0.01% here): 3% holds both.  The bounce PSD
+   (Welch) against |H|^2 G, its mean ratio over 0.3 .. 5 Hz within 10%. */
+void test_suspension_random_road(void)
+{
+    int rc;
+    bs_error err;
+    bs_results *r = bs_test_run_memory("models/suspension_random_road.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    const double V = 50 / 3.6, tau = 2.5 / V, gd0 = 256e-6, n0 = 0.1;
+    const double n_min = 0.011, n_max = 2.83;
+    const int steps = 200000;
+    double var_x = 0, var_th = 0, step = log(n_max / n_min) / steps;
+    for (int i = 0; i < steps; i++) {
+        double n = n_min * exp((i + 0.5) * step), dn = n * step;
+        double hx[2], ht[2];
+        car_response(n * V, tau, hx, ht);
+        double gd = gd0 * pow(n / n0, -2);
+        var_x += (hx[0] * hx[0] + hx[1] * hx[1]) * gd * dn;
+        var_th += (ht[0] * ht[0] + ht[1] * ht[1]) * gd * dn;
+    }
+    double rms_x = RESULT(r, "bounce", "x [mm]", "rms");
+    double rms_th = RESULT(r, "pitch", "theta [mrad]", "rms");
+    CHECK_CLOSE(rms_x, 1e3 * sqrt(var_x), 0.03, 0);
+    CHECK_CLOSE(rms_th, 1e3 * sqrt(var_th), 0.03, 0);
+    printf("    rms bounce %.4f mm (integral %.4f), pitch %.4f mrad (integral %.4f)\n", rms_x,
+           1e3 * sqrt(var_x), rms_th, 1e3 * sqrt(var_th));
+    const bs_table *sp = r ? bs_results_find_table(r, "bounce_psd") : NULL;
+    int col = sp ? bs_table_column(sp, "x") : -1;
+    CHECK(col > 0);
+    if (col > 0) {
+        const double *d = bs_table_data(sp);
+        int stride = bs_table_columns(sp);
+        double sum = 0;
+        long bins = 0;
+        for (long i = 0; i < bs_table_rows(sp); i++) {
+            double f = d[i * stride], hx[2], ht[2];
+            if (f < 0.3 || f > 5)
+                continue;
+            car_response(f, tau, hx, ht);
+            sum += d[i * stride + col] /
+                   ((hx[0] * hx[0] + hx[1] * hx[1]) * gd0 * pow(f / V / n0, -2) / V);
+            bins++;
+        }
+        CHECK(bins > 90);
+        CHECK_CLOSE(sum / (double)bins, 1, 0.1, 0);
+        printf("    bounce PSD / (|H|^2 G) over %ld bins from 0.3 to 5 Hz: %.4f\n", bins,
+               sum / (double)bins);
+    }
+    bs_results_free(r);
+}
