@@ -52,9 +52,9 @@ static const bs_param_spec params[] = {
     {"speed", BS_P_NUMBER, NULL, 0, "with distance_column: the speed (m/s, > 0); "
      "t = distance / speed"},
     {"interpolation", BS_P_STRING, "linear", 0, "linear, or hold (each value until the next "
-     "sample)"},
+     "sample)", "linear|hold"},
     {"outputs", BS_P_STRINGS, "[value]", 0, "the output ports, in order: value, and rate "
-     "(the interpolant's slope)"},
+     "(the interpolant's slope)", "value|rate"},
     {0}
 };
 
@@ -260,11 +260,7 @@ static int setup(bs_setup *s)
     const bs_value *file = bs_setup_param(s, P_FILE), *speed = bs_setup_param(s, P_SPEED);
     const bs_value *time = bs_setup_param(s, P_TIME_COLUMN);
     const bs_value *distance = bs_setup_param(s, P_DISTANCE_COLUMN);
-    const bs_value *interp = bs_setup_param(s, P_INTERPOLATION);
     const bs_value *outputs = bs_setup_param(s, P_OUTPUTS);
-    if (strcmp(interp->str, "linear") != 0 && strcmp(interp->str, "hold") != 0)
-        return bs_setup_error(s, interp, "interpolation must be linear or hold, not '%s'",
-                              interp->str);
     if (distance->str && time->str)
         return bs_setup_error(s, distance, "give time_column or distance_column, not both");
     if (distance->str && !speed->n)
@@ -278,11 +274,9 @@ static int setup(bs_setup *s)
     if (outputs->n < 1 || outputs->n > 2)
         return bs_setup_error(s, outputs, "outputs must be [value], [rate] or both, not %d "
                               "names", outputs->n);
-    for (int i = 0; i < outputs->n; i++)
-        if ((strcmp(outputs->strs[i], "value") != 0 && strcmp(outputs->strs[i], "rate") != 0) ||
-            (i == 1 && strcmp(outputs->strs[0], outputs->strs[1]) == 0))
-            return bs_setup_error(s, outputs, "outputs are value and rate, each at most once, "
-                                  "not '%s'", outputs->strs[i]);
+    if (outputs->n == 2 && strcmp(outputs->strs[0], outputs->strs[1]) == 0)
+        return bs_setup_error(s, outputs, "outputs are value and rate, each at most once, "
+                              "not '%s' twice", outputs->strs[0]);
     char path[1024];
     if (bs_setup_path(s, file, file->str, path, sizeof path))
         return -1;

@@ -20,7 +20,6 @@
  * parameter).
  */
 #include <math.h>
-#include <string.h>
 
 #include "blocksim/block.h"
 
@@ -30,14 +29,13 @@ static const bs_param_spec params[] = {
     {"breakpoints", BS_P_VECTOR, NULL, 1, "input values, strictly increasing (at least 2)"},
     {"values", BS_P_VECTOR, NULL, 1, "output at each breakpoint (as many)"},
     {"extrapolation", BS_P_STRING, "clip", 0, "outside the breakpoints: clip (the end value) "
-     "or linear (the end segment continued)"},
+     "or linear (the end segment continued)", "clip|linear"},
     {0}
 };
 
 static int setup(bs_setup *s)
 {
     const bs_value *b = bs_setup_param(s, P_BREAKPOINTS), *v = bs_setup_param(s, P_VALUES);
-    const bs_value *ex = bs_setup_param(s, P_EXTRAPOLATION);
     if (b->n < 2)
         return bs_setup_error(s, b, "breakpoints must have at least 2 values, not %d", b->n);
     for (int i = 0; i < b->n; i++)
@@ -52,8 +50,6 @@ static int setup(bs_setup *s)
     if (v->n != b->n)
         return bs_setup_error(s, v, "values has %d elements but breakpoints has %d: one value "
                               "per breakpoint", v->n, b->n);
-    if (strcmp(ex->str, "clip") != 0 && strcmp(ex->str, "linear") != 0)
-        return bs_setup_error(s, ex, "extrapolation must be clip or linear, not '%s'", ex->str);
     return bs_setup_ports(s, 1, 1);
 }
 

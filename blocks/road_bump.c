@@ -22,7 +22,6 @@
  */
 #include <math.h>
 #include <stdlib.h>
-#include <string.h>
 
 #include "blocksim/block.h"
 
@@ -35,7 +34,7 @@ static const bs_param_spec params[] = {
     {"distance", BS_P_NUMBER, "0", 0, "how far ahead of the wheel the bump starts at the start "
      "of the run (m)"},
     {"shape", BS_P_STRING, "half_sine", 0, "half_sine (h sin(pi s/L)) or cosine "
-     "((h/2)(1 - cos(2 pi s/L)), rounded)"},
+     "((h/2)(1 - cos(2 pi s/L)), rounded)", "half_sine|cosine"},
     {0}
 };
 
@@ -50,7 +49,6 @@ static int setup(bs_setup *s)
 {
     const bs_value *h = bs_setup_param(s, P_HEIGHT), *L = bs_setup_param(s, P_LENGTH);
     const bs_value *V = bs_setup_param(s, P_SPEED), *d = bs_setup_param(s, P_DISTANCE);
-    const bs_value *shape = bs_setup_param(s, P_SHAPE);
     if (!isfinite(h->num))
         return bs_setup_error(s, h, "height must be a finite number (m), not %g", h->num);
     if (!(L->num > 0 && isfinite(L->num)))
@@ -59,9 +57,6 @@ static int setup(bs_setup *s)
         return bs_setup_error(s, V, "speed must be positive (m/s), not %g", V->num);
     if (!isfinite(d->num))
         return bs_setup_error(s, d, "distance must be a finite number (m), not %g", d->num);
-    if (strcmp(shape->str, "half_sine") != 0 && strcmp(shape->str, "cosine") != 0)
-        return bs_setup_error(s, shape, "shape must be half_sine or cosine, not '%s'",
-                              shape->str);
     if (bs_setup_ports(s, 0, 2) < 0)
         return -1;
     bs_setup_output_name(s, 0, "height");

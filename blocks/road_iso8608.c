@@ -57,7 +57,8 @@ enum { P_CLASS, P_ROUGHNESS, P_SPEED, P_SEED, P_LENGTH, P_SPACING, P_N_MIN, P_N_
        P_WAVINESS, P_OFFSET };
 
 static const bs_param_spec params[] = {
-    {"class", BS_P_STRING, "C", 0, "ISO 8608 road class A..H (its geometric mean Gd(n0))"},
+    {"class", BS_P_STRING, "C", 0, "ISO 8608 road class A..H (its geometric mean Gd(n0))",
+     "A|B|C|D|E|F|G|H"},
     {"roughness", BS_P_NUMBER, NULL, 0, "Gd(n0) in m^3 at n0 = 0.1 cycles/m, instead of a class"},
     {"speed", BS_P_NUMBER, NULL, 1, "the wheel's speed V (m/s, > 0)"},
     {"seed", BS_P_NUMBER, "0", 0, "which road: a whole number from 0 to 2^53"},
@@ -126,9 +127,6 @@ static int setup(bs_setup *s)
     const bs_value *w = bs_setup_param(s, P_WAVINESS), *off = bs_setup_param(s, P_OFFSET);
     if (rough->n && cls->given)
         return bs_setup_error(s, rough, "give a class or a roughness Gd(n0), not both");
-    if (!rough->n && !(strlen(cls->str) == 1 && cls->str[0] >= 'A' && cls->str[0] <= 'H'))
-        return bs_setup_error(s, cls, "class must be an ISO 8608 road class, A to H, not '%s'",
-                              cls->str);
     if (positive(s, P_ROUGHNESS, "roughness (m^3)") || positive(s, P_SPEED, "speed (m/s)") ||
         positive(s, P_LENGTH, "length (m)") || positive(s, P_SPACING, "spacing (m)") ||
         positive(s, P_N_MIN, "n_min (cycles/m)"))
