@@ -64,6 +64,7 @@ X(test_delay_settled_start)
 /* sources (issue 8): test_sources.c */
 X(test_sources_edges)
 X(test_sources_pulse_no_drift)
+X(test_sources_pulse_json)
 X(test_sources_lookup)
 X(test_sources_csv)
 X(test_sources_csv_distance)

@@ -15,6 +15,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "json_read.h"
 #include "test.h"
 #include "util.h"
 
@@ -121,6 +122,32 @@ void test_sources_pulse_no_drift(void)
     }
     CHECK_CLOSE(worst, 0, 0, 2.5e-13);   /* 2 ulp of 1000 */
     bs_results_free(r);
+}
+
+/* The same edges as the command line reports them: blocksim run --json
+   lists p's 20 time events, each at 0.1 + 0.3 k or 0.075 after it, read
+   back from the JSON (written to round-trip: 1e-15). */
+void test_sources_pulse_json(void)
+{
+    char args[2048];
+    snprintf(args, sizeof args, "run tests/models/sources_edges.yaml --json --out '%s/%s'",
+             bs_test_tmpdir, "sources-json");
+    CHECK(bs_test_cli(args, "sources_json") == 0);
+    jv *root = JPARSE(bs_test_text("sources_json", "out"));
+    const jv *events = JKIND(root, JV_ARRAY, "events");
+    int k = 0;
+    for (int i = 0; events && i < events->n; i++) {
+        const jv *e = jv_at(events, i);
+        const char *block = JSTR(e, "block");
+        if (!block || strcmp(block, "p") != 0)
+            continue;
+        CHECK_STR(JSTR(e, "direction"), "time");
+        double want = 0.1 + 0.3 * (k / 2) + (k % 2 ? 0.075 : 0);
+        CHECK_CLOSE(JNUM(e, "t"), want, 0, 1e-15);
+        k++;
+    }
+    CHECK(k == 20);
+    jv_free(root);
 }
 
 /* ---- lookup_table ---------------------------------------------------------- */
