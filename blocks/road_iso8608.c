@@ -309,4 +309,5 @@ const bs_block_type bs_road_iso8608_block = {
     .output = output,
     .finish = finish,
     .release = release,
+    .linear = 1,       /* no inputs, no states: affine in (x, u) */
 };
