@@ -2,7 +2,8 @@
  * test_formats.c -- tables written as numpy .npy and MATLAB .mat files,
  * read back by the tools their users have: the .npy by numpy itself
  * (python3-numpy; skipped with a message where it is not installed), the
- * .mat by libmatio's reader (the other half of the library that wrote it).
+ * .mat by libmatio's reader (the other half of the library that wrote it)
+ * and by tests/tools/mat5_read.py, which shares no code with libmatio.
  * Both must hold exactly the numbers of the table in memory -- the same
  * doubles, bit for bit -- under the column names the README promises.
  */
@@ -167,4 +168,50 @@ void test_formats_cli(void)
     CHECK(bs_test_cli("run tests/models/formats_scopes.yaml --format xls", "formats_bad") == 2);
     CHECK(strstr(bs_test_text("formats_bad", "err"),
                  "--format xls: not csv, npy, mat or a list of them") != NULL);
+}
+
+/* The .mat file read by a second reader that shares nothing with
+   libmatio (tests/tools/mat5_read.py: the Level 5 format read with
+   Python's standard library from its published description): the
+   variables data, t, x_mm and v_mm, their shapes, and every number bit
+   for bit (hex floats) against the table in memory. */
+void test_formats_mat_second_reader(void)
+{
+    bs_results *r = NULL;
+    const bs_table *t = run_formats("formats_mat5", 0, &r);
+    CHECK(t != NULL);
+    char cmd[2048], path[1100];
+    snprintf(path, sizeof path, "%s/mat5.out", bs_test_tmpdir);
+    snprintf(cmd, sizeof cmd, "python3 '%s/tests/tools/mat5_read.py' '%s' >'%s' 2>&1",
+             bs_test_srcdir, bs_test_out("formats_mat5", "both.mat"), path);
+    CHECK(system(cmd) == 0);
+    FILE *f = fopen(path, "r");
+    CHECK(f != NULL);
+    static const char *const names[] = {"data", "t", "x_mm", "v_mm"};
+    int seen = 0;
+    char name[64];
+    long rows;
+    int cols;
+    while (f && t && fscanf(f, "%63s %ld %d", name, &rows, &cols) == 3) {
+        int col = -2;            /* data: every column; otherwise one */
+        for (int k = 0; k < 4; k++)
+            if (strcmp(name, names[k]) == 0)
+                col = k - 1;
+        CHECK(col > -2);
+        CHECK(rows == bs_table_rows(t) && cols == (col < 0 ? bs_table_columns(t) : 1));
+        long wrong = 0, n = 0;
+        char v[64];
+        for (int c = 0; c < cols; c++)
+            for (long i = 0; i < rows && fscanf(f, "%63s", v) == 1; i++, n++)
+                wrong += strtod(v, NULL) != row_of(t, i)[col < 0 ? c : col];
+        CHECK(n == rows * cols);
+        if (wrong)
+            bs_test_fail(__FILE__, __LINE__, ".mat '%s' by the second reader: %ld numbers "
+                         "differ", name, wrong);
+        seen++;
+    }
+    CHECK(seen == 4);
+    if (f)
+        fclose(f);
+    bs_results_free(r);
 }

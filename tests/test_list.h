@@ -72,6 +72,7 @@ X(test_sinks_many_tables)
 /* tables as .npy and .mat files: test_formats.c */
 X(test_formats_npy)
 X(test_formats_mat)
+X(test_formats_mat_second_reader)
 X(test_formats_cli)
 
 /* engine: loading, scheduling, solver: test_engine.c */
