@@ -13,6 +13,19 @@
 #include <math.h>
 #include <stdio.h>
 
+/* SANITIZED: 1 in a build with AddressSanitizer (gcc or clang), whose
+   allocator and shadow memory some tests cannot look through. */
+#if defined(__SANITIZE_ADDRESS__)
+#define SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SANITIZED 1
+#endif
+#endif
+#ifndef SANITIZED
+#define SANITIZED 0
+#endif
+
 extern int bs_test_failed;          /* set by a failing check in the current test */
 extern const char *bs_test_blocksim; /* path of the blocksim executable */
 extern const char *bs_test_srcdir;   /* the source tree's root */

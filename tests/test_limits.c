@@ -144,17 +144,6 @@ void test_limits_dense_jacobian(void)
     CHECK(stat(csv, &st) != 0);
 }
 
-#if defined(__SANITIZE_ADDRESS__)
-#define SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SANITIZED 1
-#endif
-#endif
-#ifndef SANITIZED
-#define SANITIZED 0
-#endif
-
 /* Within the budget but past what the process may map (ulimit -v 100 MB):
    the 137 MiB dense Jacobian of an order-3000 transfer function is an
    "out of memory" at the block with the solver that needs none of it,

@@ -32,17 +32,6 @@ static long minor_faults(void)
 /* Does this kernel prefault on request (and the allocator is the C
    library's: AddressSanitizer's maps memory its own way, and its shadow
    faults too)? */
-#if defined(__SANITIZE_ADDRESS__)
-#define SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SANITIZED 1
-#endif
-#endif
-#ifndef SANITIZED
-#define SANITIZED 0
-#endif
-
 static int kernel_populates(void)
 {
     if (SANITIZED)
