@@ -86,6 +86,7 @@ X(test_sinks_many_tables)
 /* tables as .npy and .mat files: test_formats.c */
 X(test_formats_npy)
 X(test_formats_mat)
+X(test_formats_mat_second_reader)
 X(test_formats_cli)
 
 /* engine: loading, scheduling, solver: test_engine.c */
@@ -129,6 +130,8 @@ X(test_faults_sigterm_sweep)
 X(test_limits_every_bad_model_says_why)
 X(test_limits_every_block_type_from_defaults)
 X(test_limits_dense_jacobian)
+X(test_limits_out_of_address_space)
+X(test_limits_file_size)
 X(test_limits_not_a_file)
 
 /* bad models: test_bad.c */
@@ -199,6 +202,7 @@ X(test_plot_partial)
 X(test_plot_command)
 X(test_plot_report)
 X(test_plot_marks_by_part)
+X(test_plot_freqresp_marks)
 X(test_plot_refusals)
 X(test_plot_units)
 X(test_plot_spectra)
