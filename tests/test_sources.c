@@ -367,7 +367,8 @@ void test_sources_bump(void)
    cycles/m are a Riemann sum of it), and the height the scope saw
    against the profile's (the run covers the profile once: 1%, the
    interpolation and the grid).  Then a short run: the rate integrated
-   back to the height, 1e-8. */
+   back to the height, 1e-8; run again, the same table bit for bit, and
+   with another seed another. */
 void test_sources_iso8608(void)
 {
     int rc;
@@ -420,6 +421,26 @@ void test_sources_iso8608(void)
     for (long i = 0; d && i < rows; i++)
         worst = fmax(worst, fabs(d[i * stride + hc] - d[hc] - d[i * stride + hc + 1]));
     CHECK_CLOSE(worst, 0, 0, 1e-8);
+    /* the same seed: the same road bit for bit; another seed: another */
+    const char *const other[] = {"seed=4", NULL};
+    int rc2, rc3;
+    bs_results *same = bs_test_run_memory("tests/models/sources_iso8608_rate.yaml", NULL, &rc2,
+                                          &err);
+    bs_results *another = bs_test_run_memory("tests/models/sources_iso8608_rate.yaml", other,
+                                             &rc3, &err);
+    CHECK(rc2 == 0 && rc3 == 0);
+    const bs_table *ta = r ? bs_results_find_table(r, "sc") : NULL;
+    const bs_table *tb = same ? bs_results_find_table(same, "sc") : NULL;
+    const bs_table *tc = another ? bs_results_find_table(another, "sc") : NULL;
+    CHECK(ta && tb && tc);
+    if (ta && tb && tc) {
+        size_t bytes = (size_t)bs_table_rows(ta) * bs_table_columns(ta) * sizeof(double);
+        CHECK(bs_table_rows(tb) == bs_table_rows(ta) && bs_table_rows(tc) == bs_table_rows(ta));
+        CHECK(memcmp(bs_table_data(ta), bs_table_data(tb), bytes) == 0);
+        CHECK(memcmp(bs_table_data(ta), bs_table_data(tc), bytes) != 0);
+    }
+    bs_results_free(same);
+    bs_results_free(another);
     bs_results_free(r);
 }
 
