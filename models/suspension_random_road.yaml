@@ -70,8 +70,8 @@ blocks:
   road:   {type: scope, inputs: 2, scale: 1000, unit: mm}
   bounce: {type: scope, scale: 1000, unit: mm}
   pitch:  {type: scope, scale: 1000, unit: mrad}
-  bounce_psd: {type: psd, sample_rate: 50, method: welch, segment: 1024, window: hann}
-  pitch_psd:  {type: psd, sample_rate: 50, method: welch, segment: 1024, window: hann}
+  bounce_psd: {type: psd, sample_rate: 50, method: welch, segment: 1024, window: hann, unit: m}
+  pitch_psd:  {type: psd, sample_rate: 50, method: welch, segment: 1024, window: hann, unit: rad}
 
 connections:
   - {from: y1.height, to: [front_stretch.1, road.1]}

@@ -596,7 +596,7 @@ void test_suspension_random_road(void)
     printf("    rms bounce %.4f mm (integral %.4f), pitch %.4f mrad (integral %.4f)\n", rms_x,
            1e3 * sqrt(var_x), rms_th, 1e3 * sqrt(var_th));
     const bs_table *sp = r ? bs_results_find_table(r, "bounce_psd") : NULL;
-    int col = sp ? bs_table_column(sp, "x") : -1;
+    int col = sp ? bs_table_column(sp, "x [m^2/Hz]") : -1;
     CHECK(col > 0);
     if (col > 0) {
         const double *d = bs_table_data(sp);
