@@ -51,8 +51,8 @@ blocks:
                  x0: x0, theta0: theta0}
   fig3_bounce:     {type: scope, unit: m, labels: [fig3_x]}
   fig3_pitch:      {type: scope, unit: rad, labels: [fig3_theta]}
-  fig3_bounce_psd: {type: psd, sample_rate: 1000, window: rectangular, stop: T_psd}
-  fig3_pitch_psd:  {type: psd, sample_rate: 1000, window: rectangular, stop: T_psd}
+  fig3_bounce_psd: {type: psd, sample_rate: 1000, window: rectangular, stop: T_psd, unit: m}
+  fig3_pitch_psd:  {type: psd, sample_rate: 1000, window: rectangular, stop: T_psd, unit: rad}
 
   # ---- Figure 11: the same car driven by the road -------------------------
   fig11_road:
