@@ -64,6 +64,20 @@ X(test_delay_zero_initial)
 X(test_delay_suspension)
 X(test_delay_settled_start)
 
+/* sources (issue 8): test_sources.c */
+X(test_sources_edges)
+X(test_sources_pulse_no_drift)
+X(test_sources_pulse_json)
+X(test_sources_lookup)
+X(test_sources_csv)
+X(test_sources_csv_distance)
+X(test_sources_white_noise)
+X(test_sources_bump)
+X(test_sources_iso8608)
+X(test_suspension_bump)
+X(test_swap_speed_bump)
+X(test_suspension_random_road)
+
 /* sinks (scope, psd): test_sinks.c */
 X(test_sinks_periodogram)
 X(test_sinks_welch)
@@ -75,6 +89,7 @@ X(test_sinks_many_tables)
 /* tables as .npy and .mat files: test_formats.c */
 X(test_formats_npy)
 X(test_formats_mat)
+X(test_formats_mat_second_reader)
 X(test_formats_cli)
 
 /* engine: loading, scheduling, solver: test_engine.c */
