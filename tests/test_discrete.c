@@ -219,6 +219,32 @@ void test_discrete_counter(void)
     bs_results_free(r);
 }
 
+/* Started at 0.5: at output time t (ms = 500 + 10 i) the hold from 0
+   shows its last hit 0.1 floor(ms / 100) -- 0.5 itself from the start --
+   and the one from 0.05 its last, 0.05 + 0.1 floor((ms - 50) / 100), from
+   0.55 on (1e-12). */
+void test_discrete_late_start(void)
+{
+    int rc, stride = 0, even, odd;
+    long rows = 0;
+    bs_error err;
+    bs_results *r = bs_test_run_memory("tests/models/discrete_late_start.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    const double *d = column(r, "sc", "even", &stride, &rows, &even);
+    column(r, "sc", "odd", &stride, &rows, &odd);
+    CHECK(rows == 51);
+    double worst = 0;
+    for (long i = 0; d && odd > 0 && i < rows; i++) {
+        const double *row = d + i * stride;
+        long ms = 500 + 10 * i;
+        worst = fmax(worst, fabs(row[even] - 0.1 * (double)(ms / 100)));
+        if (ms >= 550)
+            worst = fmax(worst, fabs(row[odd] - (0.05 + 0.1 * (double)((ms - 50) / 100))));
+    }
+    CHECK_CLOSE(worst, 0, 0, 1e-12);
+    bs_results_free(r);
+}
+
 /* ---- Several rates ------------------------------------------------------------------ */
 
 /* A 10 ms hold of t into a unit delay hit every 25 ms from 5 ms (x0 -1),

@@ -56,6 +56,7 @@ X(test_discrete_zoh_loop)
 X(test_discrete_no_drift)
 X(test_discrete_multirate)
 X(test_discrete_counter)
+X(test_discrete_late_start)
 
 /* transport delays: test_delay.c */
 X(test_delay_sine)
