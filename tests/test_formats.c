@@ -68,7 +68,10 @@ void test_formats_npy(void)
         return;
     }
     /* numpy reads the file; the table's numbers go to it as exact hex
-       floats, and it must find the same doubles under the same names */
+       floats, and it must find the same doubles under the same names;
+       each file's header is padded to a multiple of 64 bytes and ends in
+       a newline (the format's rule), and quoted.npy's labels, a quote and
+       a backslash, come back as written */
     char script[1024], hex[64];
     snprintf(script, sizeof script, "%s/formats_check.py", bs_test_tmpdir);
     FILE *f = fopen(script, "w");
@@ -94,11 +97,21 @@ void test_formats_npy(void)
                "for i, row in enumerate(want):\n"
                "    for c, name in enumerate(names):\n"
                "        assert d[name][i] == row[c], (i, name, d[name][i], row[c])\n"
+               "for path in sys.argv[1:]:\n"
+               "    raw = open(path, 'rb').read()\n"
+               "    n = raw[8] | raw[9] << 8\n"
+               "    assert raw[:8] == b'\\x93NUMPY\\x01\\x00', raw[:8]\n"
+               "    assert (10 + n) %% 64 == 0 and raw[9 + n] == 10, n\n"
+               "q = numpy.load(sys.argv[2])\n"
+               "assert list(q.dtype.names) == ['t', \"'\", '\\\\'], q.dtype.names\n"
+               "assert q.shape == d.shape and list(q['t']) == list(d['t']), q.shape\n"
                "print('npy ok', len(want))\n");
     fclose(f);
-    char cmd[2048];
-    snprintf(cmd, sizeof cmd, "%s '%s' '%s' >'%s/formats_py.out' 2>&1", python, script,
-             bs_test_out("formats_npy", "both.npy"), bs_test_tmpdir);
+    char cmd[4096];
+    char quoted[1100];
+    snprintf(quoted, sizeof quoted, "%s", bs_test_out("formats_npy", "quoted.npy"));
+    snprintf(cmd, sizeof cmd, "%s '%s' '%s' '%s' >'%s/formats_py.out' 2>&1", python, script,
+             bs_test_out("formats_npy", "both.npy"), quoted, bs_test_tmpdir);
     int rc = system(cmd);
     if (rc != 0)
         bs_test_fail(__FILE__, __LINE__, "numpy's read-back failed: %s",
