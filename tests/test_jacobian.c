@@ -213,6 +213,21 @@ void test_jacobian_auto(void)
     bs_results_free(r);
 }
 
+/* Two differenced columns that share a row take two colours, one
+   evaluation each per Jacobian (tests/models/jacobian_two_columns.yaml). */
+void test_jacobian_colours(void)
+{
+    bs_results *r = NULL;
+    CHECK(bs_test_run("tests/models/jacobian_two_columns.yaml", NULL, "jac_colours", &r) == 0);
+    if (r) {
+        const bs_solver_stats *st = bs_results_stats(r);
+        CHECK_STR(st->linear_solver, "klu");
+        CHECK(st->jacobian_colours == 2);
+        CHECK(st->jacobian_evals > 0 && st->rhs_evals_jacobian == 2 * st->jacobian_evals);
+    }
+    bs_results_free(r);
+}
+
 /* The CLI reports the solver (--stats, --json). */
 void test_jacobian_cli(void)
 {

@@ -112,6 +112,7 @@ X(test_engine_defaults)
    internal/test_jacobian_exact.c */
 X(test_jacobian_solvers_agree)
 X(test_jacobian_auto)
+X(test_jacobian_colours)
 X(test_jacobian_reordered)
 X(test_jacobian_cli)
 X(test_jacobian_exact_linear)
