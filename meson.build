@@ -64,6 +64,8 @@ engine_src = files(
   'engine/base/error.c',
   'engine/base/expr.c',
   'engine/base/expr_parse.c',
+  'engine/base/expr_compile.c',
+  'engine/base/expr_program.c',
   'engine/base/names.c',
   'engine/base/numfmt.c',
   # diagram: YAML (or C calls) -> plain data
@@ -104,6 +106,7 @@ blocks_src = files(
   'blocks/gain.c',
   'blocks/sum.c',
   'blocks/product.c',
+  'blocks/fcn.c',
   'blocks/saturation.c',
   'blocks/dead_zone.c',
   'blocks/relay.c',

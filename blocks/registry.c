@@ -14,7 +14,7 @@ extern const bs_block_type bs_constant_block, bs_step_block, bs_sine_block,
     bs_zero_order_hold_block, bs_unit_delay_block, bs_discrete_integrator_block,
     bs_discrete_transfer_function_block, bs_discrete_state_space_block,
     bs_transport_delay_block, bs_min_max_block, bs_switch_block, bs_coulomb_friction_block,
-    bs_derivative_block, bs_pid_block, bs_discrete_pid_block, bs_stop_block;
+    bs_derivative_block, bs_pid_block, bs_discrete_pid_block, bs_stop_block, bs_fcn_block;
 
 const bs_block_type *const bs_block_types[] = {
     /* sources */
@@ -26,6 +26,7 @@ const bs_block_type *const bs_block_types[] = {
     &bs_gain_block,
     &bs_sum_block,
     &bs_product_block,
+    &bs_fcn_block,
     /* discontinuities (zero crossings) */
     &bs_saturation_block,
     &bs_dead_zone_block,

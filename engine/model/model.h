@@ -38,6 +38,8 @@ typedef struct {
     int n_zc;                  /* zero-crossing functions                    */
     int n_modes;               /* discrete modes                             */
     signed char *zc_direction; /* per function: +1 rising, -1 falling, 0 both */
+    const bs_program **programs; /* the expressions it compiled, in order     */
+    int n_programs, cap_programs;
 } bs_block_hybrid;
 
 struct bs_block {

@@ -18,6 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/expr_program.h"
 #include "model/model.h"
 
 struct bs_setup {
@@ -236,6 +237,144 @@ int bs_setup_error(bs_setup *s, const bs_value *at, const char *fmt, ...)
     const bs_mark *mk = at ? &at->mark : &s->b->mark;
     return bs_block_fail(s->b, mk, s->err, "block '%s' (%s): %s", s->b->name, s->b->type->name,
                          msg);
+}
+
+/* ---- Expressions of signals (block.h: compiled programs) ------------------ */
+
+/* The node text `item` of parameter `param` of the block was written as
+   (NULL when it was not written: a default). */
+static const bs_node *text_node(const bs_setup *s, int param, int item)
+{
+    const bs_model *m = s->m;
+    const bs_node *body = m->diagram->blocks[s->b - m->blocks].value;
+    const bs_node *n = bs_node_lookup(body, s->b->type->params[param].name);
+    if (n && bs_node_kind(n) == BS_NODE_LIST)
+        n = (uint32_t)item < bs_node_count(n) ? n->u.items[item] : NULL;
+    return n && bs_node_kind(n) == BS_NODE_TEXT ? n : NULL;
+}
+
+/* An error at byte `offset` of that text (a quoted text starts one column
+   after its mark), with the chain of inclusions. */
+static int text_error(bs_setup *s, int param, int item, int offset, const char *fmt, ...)
+    __attribute__((format(printf, 5, 6)));
+static int text_error(bs_setup *s, int param, int item, int offset, const char *fmt, ...)
+{
+    char msg[700];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    const bs_block *b = s->b;
+    const bs_node *n = text_node(s, param, item);
+    if (!n)
+        return bs_setup_error(s, &b->params[param], "%s", msg);
+    bs_error_set(s->err, BS_E_MODEL, bs_node_file(s->m->diagram, n), (int)n->line,
+                 bs_node_column(n) + bs_node_quoted(n) + offset, "block '%s', parameter '%s': %s",
+                 b->name, b->type->params[param].name, msg);
+    bs_diagram_explain(s->m->diagram, bs_node_file_index(n), s->err);
+    return BS_E_MODEL;
+}
+
+static const char *program_text(const bs_block *b, const bs_program *p)
+{
+    const bs_value *v = &b->params[p->param];
+    return v->strs ? v->strs[p->item] : v->str;
+}
+
+int bs_setup_compile(bs_setup *s, const bs_value *v, int item, int n_inputs)
+{
+    bs_block *b = s->b;
+    bs_model *m = s->m;
+    long param = v - b->params;
+    if (param < 0 || param >= b->n_params)
+        return bs_setup_error(s, NULL, "bs_setup_compile: not one of the block's parameters");
+    const char *text = v->strs ? (item >= 0 && item < v->n ? v->strs[item] : NULL)
+                               : item == 0 ? v->str : NULL;
+    if (!text)
+        return bs_setup_error(s, v, "%s has no text %d",
+                              b->type->params[param].name, item + 1);
+    const bs_diagram *d = m->diagram;
+    int i = (int)(b - m->blocks);
+    const bs_vars *vars = m->scope_vars ? m->scope_vars[bs_diagram_scope_of(d, i)] : m->vars;
+    bs_expr_error e;
+    struct bs_program *p;
+    if (bs_expr_compile(text, vars, n_inputs, &m->arena, &p, &e) < 0)
+        return text_error(s, (int)param, item, e.offset, "%s", e.message);
+    p->param = (int)param;
+    p->item = item;
+    bs_block_hybrid *h = hybrid(s);
+    if (h && h->n_programs == h->cap_programs) {
+        int cap = h->cap_programs ? 2 * h->cap_programs : 4;
+        const bs_program **grown = bs_arena_array(&m->arena, (size_t)cap, sizeof *grown);
+        if (grown && h->n_programs)
+            memcpy(grown, h->programs, (size_t)h->n_programs * sizeof *grown);
+        h->programs = grown;
+        h->cap_programs = grown ? cap : 0;
+    }
+    if (!h || !h->programs)
+        return bs_error_set(s->err, BS_E_NOMEM, m->path, 0, 0, "out of memory");
+    h->programs[h->n_programs++] = p;
+    return 0;
+}
+
+static const bs_program *program_of(const bs_block *b, int i)
+{
+    const bs_block_hybrid *h = b->hybrid;
+    return h && i >= 0 && i < h->n_programs ? h->programs[i] : NULL;
+}
+
+const bs_program *bs_setup_program(const bs_setup *s, int i)
+{
+    return program_of(s->b, i);
+}
+
+const bs_program *bs_block_program(const bs_ctx *c, int i)
+{
+    return program_of(c->block, i);
+}
+
+/* The length of the name at byte `offset` of text. */
+static int name_length(const char *text, int offset)
+{
+    int n = 0;
+    while (text[offset + n] == '_' || (text[offset + n] >= '0' && text[offset + n] <= '9') ||
+           ((text[offset + n] | 32) >= 'a' && (text[offset + n] | 32) <= 'z'))
+        n++;
+    return n;
+}
+
+int bs_setup_program_width(bs_setup *s, const bs_program *p)
+{
+    const bs_block *b = s->b;
+    const char *text = program_text(b, p);
+    int width = 1, first = -1;
+    for (int r = 0; r < p->n_refs; r++) {
+        const struct bs_input_ref *ref = &p->refs[r];
+        int w = bs_in_width(b)[ref->port], at = ref->offset;
+        if (w <= 0)
+            return 0;
+        if (ref->element >= 0) {
+            if (ref->element >= w && s->final)
+                return text_error(s, p->param, p->item, at, "%.*s[%d]: %.*s is %d wide",
+                                  name_length(text, at), text + at, ref->element + 1,
+                                  name_length(text, at), text + at, w);
+            continue;
+        }
+        if (w == 1)
+            continue;
+        if (width == 1) {
+            width = w;
+            first = r;
+        } else if (w != width && s->final) {
+            int f = p->refs[first].offset;
+            return text_error(s, p->param, p->item, at, "%.*s is %d wide but %.*s is %d wide: "
+                              "inputs read without an index must be 1 wide or all as wide "
+                              "(index one: %.*s[1])", name_length(text, at), text + at, w,
+                              name_length(text, f), text + f, width, name_length(text, at),
+                              text + at);
+        }
+    }
+    return width;
 }
 
 /* ---- Wires --------------------------------------------------------------- */

@@ -363,6 +363,71 @@ BS_API int bs_history_segment(const bs_history *h);
 /* The value at t in segment `segment` into out (width numbers). */
 BS_API void bs_history_at(const bs_history *h, double t, int segment, double *out);
 
+/* ---- Expressions of signals: compiled programs ------------------------------
+ *
+ * For a block whose behaviour is an expression written in the model (an
+ * fcn block): in setup, bs_setup_compile compiles one text of a
+ * parameter as an expression of the block's inputs -- u for one input,
+ * u1 .. uN for several, elements u[k], u2[k] (1-based, k a constant) --
+ * the time t, and the model's parameters as the block's scope sees them
+ * (constants now: a model built with other values compiles again), with
+ * the language of parameters (comparisons, &&, ||, !, c ? a : b, and
+ * noevent(x), which is x).  Errors point at the character in the model
+ * file.  The program is the model's; the block finds it again, by the
+ * order it compiled them, with bs_setup_program / bs_block_program.
+ *
+ * A program computes `width` elements (bs_setup_program_width): an input
+ * used without an index is read elementwise (a 1-wide one everywhere), so
+ * "k*u" of a 3-wide u is 3 wide.  Evaluating it allocates nothing and
+ * looks nothing up, with `stack` doubles of the block's own scratch.
+ *
+ * Every non-smooth point of the expression (abs, sign, min, max, floor,
+ * ceil, a comparison, a number used as a condition) is a switch: per
+ * element, one mode and one zero-crossing function (floor and ceil: two,
+ * directions by bs_program_zero_crossing_direction), the function the
+ * difference of its arguments (max(a, b): a - b; a < b: a - b; abs(x): x)
+ * so that the engine locates where the switch changes.  Evaluated with
+ * its modes held the expression is smooth between events; a switch in a
+ * branch the modes do not reach keeps its functions at 1.  noevent(...)
+ * makes no switch of what it holds.  The block's zero_crossings, crossing
+ * and set_mode slots hand these on, element by element; init sets the
+ * first modes with bs_program_init_modes ("not yet set": evaluated as
+ * written until the engine's first settling).
+ */
+typedef struct bs_program bs_program;       /* model-owned, immutable       */
+
+/* setup: compile text `item` (0 for a BS_P_STRING) of the block's
+   parameter v (bs_setup_param's pointer) as an expression of n_inputs
+   inputs.  0, or -1 with the error recorded at its character. */
+BS_API int bs_setup_compile(bs_setup *s, const bs_value *v, int item, int n_inputs);
+/* The i-th program the block compiled (0-based, in order), or NULL. */
+BS_API const bs_program *bs_setup_program(const bs_setup *s, int i);
+BS_API const bs_program *bs_block_program(const bs_ctx *c, int i);
+/* widths: the elements the program computes from the input widths now:
+   the common width of the inputs it reads without an index (1 if none);
+   0 while one is not known.  On the final call, -1 after recording an
+   error at the character: two such inputs of different widths (neither
+   1 wide), or an index past an input's width. */
+BS_API int bs_setup_program_width(bs_setup *s, const bs_program *p);
+/* The same at run time (init: c->uw), once the widths are checked. */
+BS_API int bs_program_width(const bs_program *p, const bs_ctx *c);
+BS_API int bs_program_modes(const bs_program *p);           /* per element */
+BS_API int bs_program_zero_crossings(const bs_program *p);  /* per element */
+BS_API int bs_program_zero_crossing_direction(const bs_program *p, int i); /* +1, -1, 0 */
+BS_API int bs_program_stack(const bs_program *p);           /* doubles of scratch */
+/* init: one element's modes, not yet set. */
+BS_API void bs_program_init_modes(const bs_program *p, int *mode);
+/* Element `element` at c->t and c->u with its modes held; the element's
+   zero-crossing functions into zc unless it is NULL. */
+BS_API double bs_program_eval(const bs_program *p, const bs_ctx *c, int element,
+                              const int *mode, double *zc, double *stack);
+/* set_mode: one element's modes from c->t and c->u (ties kept; == and !=
+   as written); 1 if one changed. */
+BS_API int bs_program_set_mode(const bs_program *p, const bs_ctx *c, int element, int *mode,
+                               double *stack);
+/* crossing: one element's modes from the directions of its functions. */
+BS_API void bs_program_crossing(const bs_program *p, int *mode, const int *direction);
+
 /* ---- The block type ------------------------------------------------------ */
 
 typedef struct bs_block_type {
