@@ -20,15 +20,16 @@
 #include <string.h>
 
 #include "blocksim/block.h"
+#include "family_states.h"
 
 enum { P_X0, P_RESET, P_RESET_VALUE };
 
 static const bs_param_spec params[] = {
     {"x0", BS_P_VECTOR, "0", 0, "initial state: one number, or one per element"},
     {"reset", BS_P_STRING, "none", 0, "none, or rising, falling, either: reset where input "
-     "'reset' crosses zero so"},
+     "'reset' crosses zero so", "none|rising|falling|either"},
     {"reset_value", BS_P_STRING, "x0", 0, "what a reset sets the state to: x0, or input "
-     "(a third input 'value')"},
+     "(a third input 'value')", "x0|input"},
     {0}
 };
 
@@ -105,9 +106,7 @@ static int widths(bs_setup *s)
 
 static int init(bs_ctx *c)
 {
-    const bs_value *x0 = &c->p[P_X0];
-    for (int i = 0; i < c->nx; i++)
-        c->x[i] = x0->v[x0->n == 1 ? 0 : i];
+    states_initial(c->x, c->nx, &c->p[P_X0]);
     return 0;
 }
 
