@@ -102,8 +102,8 @@ static int check_inputs(struct compiler *cc, const struct node *nd)
                                   cc->n_inputs, cc->n_inputs);
             else
                 bs_expr_set_error(cc->err, nd->pos, "'%.*s': the block has %d inputs, u1 .. u%d "
-                                  "(inputs: %ld gives it a %s)", nd->length, s, cc->n_inputs,
-                                  cc->n_inputs, k, s);
+                                  "(inputs: %ld gives it a %.*s)", nd->length, s, cc->n_inputs,
+                                  cc->n_inputs, k, nd->length, s);
             return -1;
         }
     }
