@@ -7,6 +7,8 @@
  * constant in it, and evaluating it allocates nothing and looks up no
  * name.  An input read without an index is read elementwise, so each
  * text gives as many elements as its widest such input (1 if none).
+ * With `inputs: 0` the block is a source: an expression of t alone (a
+ * road's bump).
  *
  * Every abs, sign, min, max, floor, ceil, comparison and condition in
  * the expression is a switch with a mode and a zero-crossing function of
@@ -26,7 +28,8 @@ enum { P_EXPRESSION, P_INPUTS };
 static const bs_param_spec params[] = {
     {"expression", BS_P_STRINGS, NULL, 1, "an expression of u (or u1 .. uN, elements u[k]), t "
      "and the parameters, e.g. \"max(0, k*(u1 - u2))\"; a list of them for a wider output"},
-    {"inputs", BS_P_NUMBER, "1", 0, "number of inputs: 1 is u, more are u1 .. uN"},
+    {"inputs", BS_P_NUMBER, "1", 0, "number of inputs: 1 is u, more are u1 .. uN; 0 makes "
+     "a source, an expression of t and the parameters"},
     {0}
 };
 
@@ -52,8 +55,8 @@ static int *modes_of(const bs_ctx *c, const fcn_text *tx, int e)
 static int setup(bs_setup *s)
 {
     const bs_value *inputs = bs_setup_param(s, P_INPUTS), *e = bs_setup_param(s, P_EXPRESSION);
-    if (!(inputs->num >= 1 && inputs->num <= 1024) || inputs->num != floor(inputs->num))
-        return bs_setup_error(s, inputs, "inputs must be a whole number from 1 to 1024, not %g",
+    if (!(inputs->num >= 0 && inputs->num <= 1024) || inputs->num != floor(inputs->num))
+        return bs_setup_error(s, inputs, "inputs must be a whole number from 0 to 1024, not %g",
                               inputs->num);
     if (bs_setup_ports(s, (int)inputs->num, 1))
         return -1;

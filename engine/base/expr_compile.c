@@ -34,7 +34,7 @@ struct compiler {
     const char *text;          /* the expression                             */
     struct node *pool;         /* its nodes (index = node - pool)            */
     const bs_vars *vars;       /* the parameters                             */
-    int n_inputs;              /* 1: u; more: u1 .. uN                        */
+    int n_inputs;              /* 0: none; 1: u; more: u1 .. uN               */
     bs_expr_error *err;
     unsigned char *constant;   /* per node: uses no signal                   */
     struct bs_instr *code;     /* the program so far                         */
@@ -94,7 +94,10 @@ static int check_inputs(struct compiler *cc, const struct node *nd)
         const char *s = cc->text + nd->pos;
         long k;
         if (input_port(cc, s, nd->length, &k) < 0 && k >= 0 && !is_parameter(cc, s, nd->length)) {
-            if (cc->n_inputs == 1)
+            if (cc->n_inputs == 0)
+                bs_expr_set_error(cc->err, nd->pos, "'%.*s': the block has no inputs "
+                                  "(inputs: 1 gives it u)", nd->length, s);
+            else if (cc->n_inputs == 1)
                 bs_expr_set_error(cc->err, nd->pos, "'%.*s': the block has one input, u "
                                   "(inputs: N gives it u1 .. uN)", nd->length, s);
             else if (k == 0)
@@ -467,8 +470,8 @@ int bs_expr_compile(const char *text, const bs_vars *vars, int n_inputs, bs_aren
     err->offset = 0;
     err->message[0] = '\0';
     *out = NULL;
-    if (n_inputs < 1 || n_inputs > MAX_INPUT_NAMES) {
-        bs_expr_set_error(err, 0, "%d inputs: from 1 to %d", n_inputs, MAX_INPUT_NAMES);
+    if (n_inputs < 0 || n_inputs > MAX_INPUT_NAMES) {
+        bs_expr_set_error(err, 0, "%d inputs: from 0 to %d", n_inputs, MAX_INPUT_NAMES);
         return -1;
     }
     struct compiler cc = {.text = text, .vars = vars, .n_inputs = n_inputs, .err = err};
