@@ -11,7 +11,7 @@ test_src = files('run_tests.c', 'util.c', 'test_blocks.c',
                  'test_sinks.c', 'test_engine.c', 'test_bad.c', 'test_cli.c', 'test_suspension.c',
                  'test_plot.c', 'test_sweep.c', 'test_analysis.c', 'test_runs.c',
                  'test_faults.c', 'test_limits.c', 'test_subsystems.c', 'test_graph.c',
-                 'test_schema.c', 'test_jacobian.c', 'test_formats.c', 'test_hybrid.c',
+                 'test_schema.c', 'test_jacobian.c', 'test_formats.c', 'test_hybrid.c', 'test_fcn.c',
                  'test_discrete.c', 'test_delay.c', 'test_lab.c', 'test_linking.c',
                  'test_cli_run.c', 'test_cli_signals.c', 'json_read.c')
 run_tests = executable('run_tests', test_src, plot_src, cli_src, '../tools/lsan_hooks.c',

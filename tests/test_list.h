@@ -50,6 +50,10 @@ X(test_hybrid_cli_events)
 X(test_hybrid_ball_solvers)
 X(test_hybrid_chain_solvers)
 
+/* the fcn block: values, switches as events, the quarter car: test_fcn.c */
+X(test_fcn_values)
+X(test_fcn_events)
+
 /* sample times and discrete states: test_discrete.c */
 X(test_discrete_difference)
 X(test_discrete_zoh_loop)
