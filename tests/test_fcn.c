@@ -78,3 +78,164 @@ void test_fcn_events(void)
     CHECK(bs_test_event_count(r, "q", -2, 0) == 0);
     bs_results_free(r);
 }
+
+/* ---- The quarter car: lift-off against a second method ---------------------------
+ *
+ * models/quarter_car.yaml integrated here by the classical Runge-Kutta
+ * method at a fixed step of 1e-5 s (the fastest mode, the wheel on tyre,
+ * spring and bump stop, is ~100 rad/s: h omega = 1e-3, an error ~1e-12
+ * over the run), with its own location of every switch: the right-hand
+ * side is evaluated with the modes held (on the bump or not, the tyre in
+ * contact or not, the bump stop open, closed in compression or in
+ * rebound), and where a step ends with a switching function on the wrong
+ * side for its mode the step is cut by bisection (one RK4 step of theta h
+ * from its start each time) to the earliest such instant, to 1e-15 s,
+ * and that mode flips.  The engine's event times (the bump stop closing
+ * and opening, the lift-off and the touchdown) must agree within 1e-8 s. */
+
+struct quarter_car {
+    double ms, mu, ks, cs, kt, kb, gap, rgap, g, h, L, V, t0;
+    int road, contact, stop;      /* the modes: before/on/past the bump 0/1/2,
+                                     contact 0/1, the stop -1/0/+1            */
+};
+
+enum { QC_ROAD_START, QC_ROAD_END, QC_TYRE, QC_STOP_BUMP, QC_STOP_REBOUND, QC_N };
+
+static double qc_road(const struct quarter_car *q, double t)
+{
+    return q->road == 1 ? q->h * sin(PI * q->V * (t - q->t0) / q->L) : 0;
+}
+
+/* x = (zs, zs', zu, zu') */
+static void qc_rhs(const struct quarter_car *q, double t, const double *x, double *dx)
+{
+    double s = x[2] - x[0], fs = q->ks * s + q->cs * (x[3] - x[1]);
+    double fb = q->stop > 0 ? q->kb * (s - q->gap) : q->stop < 0 ? q->kb * (s + q->rgap) : 0;
+    double ft = q->contact ? q->kt * (qc_road(q, t) - x[2]) + (q->ms + q->mu) * q->g : 0;
+    dx[0] = x[1];
+    dx[1] = (fs + fb) / q->ms;
+    dx[2] = x[3];
+    dx[3] = (ft - fs - fb - (q->ms + q->mu) * q->g) / q->mu;
+}
+
+/* Switching function i, and whether its sign is the one the modes say. */
+static double qc_switch(const struct quarter_car *q, int i, double t, const double *x)
+{
+    double s = x[2] - x[0];
+    switch (i) {
+    case QC_ROAD_START: return t - q->t0;
+    case QC_ROAD_END: return t - (q->t0 + q->L / q->V);
+    case QC_TYRE: return q->kt * (qc_road(q, t) - x[2]) + (q->ms + q->mu) * q->g;
+    case QC_STOP_BUMP: return s - q->gap;
+    default: return s + q->rgap;
+    }
+}
+
+static int qc_agrees(const struct quarter_car *q, int i, double gi)
+{
+    switch (i) {
+    case QC_ROAD_START: return (gi > 0) == (q->road > 0);
+    case QC_ROAD_END: return (gi > 0) == (q->road > 1);
+    case QC_TYRE: return (gi > 0) == q->contact;
+    case QC_STOP_BUMP: return (gi > 0) == (q->stop > 0);
+    default: return (gi < 0) == (q->stop < 0);
+    }
+}
+
+static void qc_step(const struct quarter_car *q, double t, const double *x, double h, double *out)
+{
+    double k1[4], k2[4], k3[4], k4[4], y[4];
+    qc_rhs(q, t, x, k1);
+    for (int i = 0; i < 4; i++) y[i] = x[i] + h / 2 * k1[i];
+    qc_rhs(q, t + h / 2, y, k2);
+    for (int i = 0; i < 4; i++) y[i] = x[i] + h / 2 * k2[i];
+    qc_rhs(q, t + h / 2, y, k3);
+    for (int i = 0; i < 4; i++) y[i] = x[i] + h * k3[i];
+    qc_rhs(q, t + h, y, k4);
+    for (int i = 0; i < 4; i++) out[i] = x[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+}
+
+/* Integrate from rest to t_end; the times of the switches into when[],
+   their functions into which[] (at most n); returns how many. */
+static int qc_integrate(struct quarter_car *q, double t_end, double *when, int *which, int n)
+{
+    double x[4] = {0, 0, 0, 0}, t = 0, h = 1e-5, next[4];
+    int found = 0;
+    q->road = 0, q->contact = 1, q->stop = 0;
+    while (t < t_end - 1e-12) {
+        double step = fmin(h, t_end - t);
+        qc_step(q, t, x, step, next);
+        int first = -1;
+        double lo_first = 1;
+        for (int i = 0; i < QC_N; i++) {
+            if (qc_agrees(q, i, qc_switch(q, i, t + step, next)))
+                continue;
+            double lo = 0, hi = 1, y[4];     /* agrees at lo, not at hi */
+            while ((hi - lo) * step > 1e-15) {
+                double mid = (lo + hi) / 2;
+                qc_step(q, t, x, mid * step, y);
+                if (qc_agrees(q, i, qc_switch(q, i, t + mid * step, y)))
+                    lo = mid;
+                else
+                    hi = mid;
+            }
+            if (first < 0 || hi < lo_first)
+                first = i, lo_first = hi;
+        }
+        if (first < 0) {
+            memcpy(x, next, sizeof x);
+            t += step;
+            continue;
+        }
+        qc_step(q, t, x, lo_first * step, next);
+        memcpy(x, next, sizeof x);
+        t += lo_first * step;
+        if (found < n)
+            when[found] = t, which[found] = first;
+        found++;
+        switch (first) {
+        case QC_ROAD_START: q->road = 1; break;
+        case QC_ROAD_END: q->road = 2; break;
+        case QC_TYRE: q->contact = !q->contact; break;
+        case QC_STOP_BUMP: q->stop = q->stop > 0 ? 0 : 1; break;
+        default: q->stop = q->stop < 0 ? 0 : -1; break;
+        }
+    }
+    return found;
+}
+
+void test_fcn_quarter_car(void)
+{
+    int rc;
+    bs_error err;
+    bs_results *r = bs_test_run_memory("models/quarter_car.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    struct quarter_car q = {.ms = 400, .mu = 40, .ks = 20000, .cs = 1500, .kt = 2e5,
+                            .kb = 2e5, .gap = 0.05, .rgap = 0.08, .g = 9.81, .h = 0.08,
+                            .L = 0.5, .V = 10, .t0 = 0.2};
+    double when[16];
+    int which[16];
+    int n = qc_integrate(&q, 0.3, when, which, 16);
+    /* road start 0.2, bump stop closes, lift-off, road end 0.25, the stop
+       opens, touchdown -- as the engine logs them */
+    static const int want[] = {QC_ROAD_START, QC_STOP_BUMP, QC_TYRE, QC_ROAD_END, QC_STOP_BUMP,
+                               QC_TYRE};
+    CHECK(n == 6);
+    for (int k = 0; k < n && k < 6; k++)
+        CHECK(which[k] == want[k]);
+    if (n >= 6) {
+        printf("    lift-off at %.15g s, touchdown at %.15g s (second method)\n", when[2],
+               when[5]);
+        CHECK_CLOSE(bs_test_event_time(r, "stop_travel", 0, 1, 0), when[1], 0, 1e-8);
+        CHECK_CLOSE(bs_test_event_time(r, "tyre", 0, 1, 0), when[2], 0, 1e-8);
+        CHECK_CLOSE(bs_test_event_time(r, "stop_travel", 0, -1, 0), when[4], 0, 1e-8);
+        CHECK_CLOSE(bs_test_event_time(r, "tyre", 0, -1, 0), when[5], 0, 1e-8);
+        CHECK_CLOSE(bs_test_event_time(r, "road", 0, 0, 0), 0.2, 0, 1e-12);
+        CHECK_CLOSE(bs_test_event_time(r, "road", 1, 0, 0), 0.25, 0, 1e-12);
+    }
+    /* airborne: no tyre force between lift-off and touchdown */
+    CHECK(TABLE_AT(r, "forces", "tyre_force [kN]", 0.26) == 0);
+    CHECK(RESULT(r, "forces", "tyre_force [kN]", "min") == 0);
+    CHECK(RESULT(r, "forces", "stop_force [kN]", "max") > 0);
+    bs_results_free(r);
+}

@@ -53,6 +53,7 @@ X(test_hybrid_chain_solvers)
 /* the fcn block: values, switches as events, the quarter car: test_fcn.c */
 X(test_fcn_values)
 X(test_fcn_events)
+X(test_fcn_quarter_car)
 
 /* sample times and discrete states: test_discrete.c */
 X(test_discrete_difference)
