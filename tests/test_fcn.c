@@ -239,3 +239,121 @@ void test_fcn_quarter_car(void)
     CHECK(RESULT(r, "forces", "stop_force [kN]", "max") > 0);
     bs_results_free(r);
 }
+
+/* ---- The asymmetric damper swap against a second method ---------------------------
+ *
+ * models/suspension.yaml --with models/swaps/asymmetric_damper.yaml to
+ * 10 s: Figure 11's car with each damper c_comp u in compression (u > 0)
+ * and c_reb u in rebound.  Integrated here by RK4 at 1e-4 s (the road's
+ * 17.45 rad/s: h w = 1.7e-3) with each stretch rate's reversal located
+ * by bisection, as above; the bounce at every second within 1e-9 m, and
+ * the engine located as many reversals. */
+
+struct two_dof {
+    double m, J, k, c_comp, c_reb, l1, l2, A, w, phi;
+    int compressing[2];       /* the modes: each damper in compression      */
+};
+
+/* x = (x, x', θ, θ'); the stretch rates into v. */
+static void tdof_rates(const struct two_dof *p, double t, const double *x, double *v)
+{
+    v[0] = p->A * p->w * cos(p->w * t) - x[1] + p->l1 * x[3];
+    v[1] = p->A * p->w * cos(p->w * t - p->phi) - x[1] - p->l2 * x[3];
+}
+
+static void tdof_rhs(const struct two_dof *p, double t, const double *x, double *dx)
+{
+    double v[2], f[2];
+    tdof_rates(p, t, x, v);
+    double s1 = p->A * sin(p->w * t) - x[0] + p->l1 * x[2];
+    double s2 = p->A * sin(p->w * t - p->phi) - x[0] - p->l2 * x[2];
+    for (int i = 0; i < 2; i++)
+        f[i] = (p->compressing[i] ? p->c_comp : p->c_reb) * v[i];
+    f[0] += p->k * s1;
+    f[1] += p->k * s2;
+    dx[0] = x[1];
+    dx[1] = (f[0] + f[1]) / p->m;
+    dx[2] = x[3];
+    dx[3] = (-p->l1 * f[0] + p->l2 * f[1]) / p->J;
+}
+
+static void tdof_step(const struct two_dof *p, double t, const double *x, double h, double *out)
+{
+    double k1[4], k2[4], k3[4], k4[4], y[4];
+    tdof_rhs(p, t, x, k1);
+    for (int i = 0; i < 4; i++) y[i] = x[i] + h / 2 * k1[i];
+    tdof_rhs(p, t + h / 2, y, k2);
+    for (int i = 0; i < 4; i++) y[i] = x[i] + h / 2 * k2[i];
+    tdof_rhs(p, t + h / 2, y, k3);
+    for (int i = 0; i < 4; i++) y[i] = x[i] + h * k3[i];
+    tdof_rhs(p, t + h, y, k4);
+    for (int i = 0; i < 4; i++) out[i] = x[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+}
+
+/* Does damper i's mode agree with its stretch rate after a step of h? */
+static int tdof_agrees(const struct two_dof *p, int i, double t, const double *x, double h)
+{
+    double y[4], v[2];
+    tdof_step(p, t, x, h, y);
+    tdof_rates(p, t + h, y, v);
+    return (v[i] > 0) == p->compressing[i];
+}
+
+void test_fcn_asymmetric_damper(void)
+{
+    const char *over[] = {"T_end=10", NULL};
+    bs_results *r = NULL;
+    int rc = bs_test_run_with("models/suspension.yaml", "models/swaps/asymmetric_damper.yaml",
+                              over, "asymmetric", &r);
+    CHECK(rc == 0);
+    double V = 50 / 3.6, lambda = 5;
+    struct two_dof p = {.m = 2000, .J = 2500, .k = 30000, .c_comp = 1500, .c_reb = 4500,
+                        .l1 = 1, .l2 = 1.5, .A = 0.01, .w = 2 * PI * V / lambda,
+                        .phi = 2 * PI * 2.5 / lambda, .compressing = {1, 0}};
+    double x[4] = {0, 0, 0, 0}, t = 0, h = 1e-4;
+    long reversals = 0;
+    for (int second = 1; second <= 10; second++) {
+        long steps = lround(1 / h);
+        for (long s = 0; s < steps; s++) {
+            double left = h;               /* what is left of this step */
+            while (left > 0) {
+                double cut = left;
+                int which = -1;
+                for (int i = 0; i < 2; i++) {
+                    if (tdof_agrees(&p, i, t, x, left))
+                        continue;
+                    double lo = 0, hi = left;
+                    while (hi - lo > 1e-15) {
+                        double mid = (lo + hi) / 2;
+                        if (tdof_agrees(&p, i, t, x, mid))
+                            lo = mid;
+                        else
+                            hi = mid;
+                    }
+                    if (hi <= cut)
+                        cut = hi, which = i;
+                }
+                double y[4];
+                tdof_step(&p, t, x, cut, y);
+                memcpy(x, y, sizeof x);
+                t += cut;
+                left -= cut;
+                if (which >= 0) {
+                    p.compressing[which] = !p.compressing[which];
+                    reversals++;
+                }
+            }
+        }
+        t = second;                        /* the steps' rounding, not carried */
+        CHECK_CLOSE(TABLE_AT(r, "fig11_bounce", "fig11_x [mm]", second) / 1000, x[0], 0, 1e-9);
+        CHECK_CLOSE(TABLE_AT(r, "fig11_pitch", "fig11_theta [mrad]", second) / 1000, x[2], 0,
+                    1e-9);
+    }
+    printf("    x(10) = %.9g mm, theta(10) = %.9g mrad, %ld reversals (second method)\n",
+           1000 * x[0], 1000 * x[2], reversals);
+    CHECK(bs_test_event_count(r, "fig11_c1", -2, 0) + bs_test_event_count(r, "fig11_c2", -2, 0) ==
+          reversals);
+    /* the rebound side is the stiffer: the body packs down, its mean below 0 */
+    CHECK(RESULT(r, "fig11_bounce", "fig11_x [mm]", "center") < -1);
+    bs_results_free(r);
+}

@@ -54,6 +54,7 @@ X(test_hybrid_chain_solvers)
 X(test_fcn_values)
 X(test_fcn_events)
 X(test_fcn_quarter_car)
+X(test_fcn_asymmetric_damper)
 
 /* sample times and discrete states: test_discrete.c */
 X(test_discrete_difference)
