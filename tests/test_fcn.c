@@ -7,7 +7,11 @@
  * each switch of an expression integrated over [0, 10 pi] against its
  * closed-form integral (1e-9, at rtol 1e-13 as test_hybrid's |sin t|),
  * with the located kinks at k pi (1e-9) and noevent(...) locating none.
+ * The student models (models/quarter_car.yaml, active_suspension.yaml,
+ * swaps/asymmetric_damper.yaml) against a second method each: RK4 with
+ * its own location of the switches, or the passive car's closed form.
  */
+#include <complex.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -356,4 +360,68 @@ void test_fcn_asymmetric_damper(void)
     /* the rebound side is the stiffer: the body packs down, its mean below 0 */
     CHECK(RESULT(r, "fig11_bounce", "fig11_x [mm]", "center") < -1);
     bs_results_free(r);
+}
+
+/* ---- Active suspension ----------------------------------------------------------
+ *
+ * models/active_suspension.yaml.  Passive (c_sky = 0) the car is linear
+ * while the tyre stays on the road, so its steady response to the two
+ * road sines is the closed form Im(H(w) A e^(i w t)) summed, with
+ *   (ks + i w cs - ms w^2) Zs = (ks + i w cs) Zu,
+ *   (ks + kt + i w cs - mu w^2) Zu = (ks + i w cs) Zs + kt Zr;
+ * from t = 15 s on (the slowest transient, e^(-1.9 t), is below 1e-12)
+ * the body and wheel within 1e-8 m at every output time.  Active: the
+ * body's steady rms is less than a third of the passive one, and the
+ * actuator's force reaches its limit exactly, never past it. */
+
+void test_fcn_active_suspension(void)
+{
+    int rc;
+    bs_error err;
+    const char *passive[] = {"c_sky=0", NULL};
+    bs_results *p = bs_test_run_memory("models/active_suspension.yaml", passive, &rc, &err);
+    CHECK(rc == 0);
+    double ms = 400, mu = 40, ks = 20000, cs = 1500, kt = 2e5;
+    double A[2] = {0.02, 0.005}, w[2] = {7, 40};
+    double complex Hs[2], Hu[2];
+    for (int i = 0; i < 2; i++) {
+        double complex spring = ks + I * w[i] * cs, body = spring - ms * w[i] * w[i];
+        /* Zu (ks + kt + i w cs - mu w^2 - spring^2/body) = kt Zr */
+        Hu[i] = kt / (spring + kt - mu * w[i] * w[i] - spring * spring / body);
+        Hs[i] = spring / body * Hu[i];
+    }
+    const bs_table *tb = p ? bs_results_find_table(p, "heights") : NULL;
+    int col_s = tb ? bs_table_column(tb, "body_z [mm]") : -1;
+    int col_u = tb ? bs_table_column(tb, "wheel_z [mm]") : -1;
+    int col_r = tb ? bs_table_column(tb, "road_height [mm]") : -1;
+    CHECK(col_s > 0 && col_u > 0 && col_r > 0);
+    double worst = 0, least_tyre = INFINITY;
+    long compared = 0;
+    for (long k = 0; tb && col_s > 0 && k < bs_table_rows(tb); k++) {
+        const double *row = bs_table_data(tb) + k * bs_table_columns(tb);
+        double t = row[0], zs = 0, zu = 0;
+        least_tyre = fmin(least_tyre, kt * (row[col_r] - row[col_u]) / 1000 + (ms + mu) * 9.81);
+        if (t < 15)
+            continue;
+        for (int i = 0; i < 2; i++) {
+            zs += cimag(Hs[i] * A[i] * cexp(I * w[i] * t));
+            zu += cimag(Hu[i] * A[i] * cexp(I * w[i] * t));
+        }
+        worst = fmax(worst, fmax(fabs(row[col_s] / 1000 - zs), fabs(row[col_u] / 1000 - zu)));
+        compared++;
+    }
+    CHECK(least_tyre > 0);                 /* on the road all along: linear */
+    CHECK(compared == 2501);
+    CHECK(worst < 1e-8);
+    printf("    passive: within %.2g m of the closed form; ", worst);
+    double rms_passive = RESULT(p, "heights", "body_z [mm]", "rms");
+    bs_results_free(p);
+    bs_results *a = bs_test_run_memory("models/active_suspension.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    double rms_active = RESULT(a, "heights", "body_z [mm]", "rms");
+    printf("body rms %.4g mm passive, %.4g mm active\n", rms_passive, rms_active);
+    CHECK(rms_active < rms_passive / 3);
+    CHECK(RESULT(a, "force", "actuator_force [N]", "max") == 500);
+    CHECK(RESULT(a, "force", "actuator_force [N]", "min") == -500);
+    bs_results_free(a);
 }

@@ -55,6 +55,7 @@ X(test_fcn_values)
 X(test_fcn_events)
 X(test_fcn_quarter_car)
 X(test_fcn_asymmetric_damper)
+X(test_fcn_active_suspension)
 
 /* sample times and discrete states: test_discrete.c */
 X(test_discrete_difference)
