@@ -3,7 +3,7 @@
 #   blocksim run models/suspension.yaml --with models/swaps/kerb.yaml
 # Only Figure 8 takes the kerb: Figure 11 is driven by the road's height
 # and rate, and a kerb's rate is an impulse.  A speed bump (a smooth
-# bump, rate and all) comes with the hybrid blocks.
+# bump, rate and all) is an fcn of t: models/quarter_car.yaml has one.
 swap: "Figure 8's road sines replaced by steps: a kerb"
 parameters:
   h: 0.01                     # kerb height (m)

@@ -2,9 +2,8 @@
 # a mount of stiffness kb, so its force follows the stretch rate with a
 # lag c/kb (a Maxwell element):  F = c/(c/kb s + 1) (y' - x' +- l θ').
 #   blocksim run models/suspension.yaml --with models/swaps/top_mounts.yaml
-# (A damper with different compression and rebound coefficients needs a
-# block that switches on the sign of the stretch rate; none of the
-# present blocks does, so that swap waits for the hybrid blocks.)
+# (A damper with different compression and rebound coefficients is
+# models/swaps/asymmetric_damper.yaml, an fcn on the stretch rate.)
 swap: "Figure 11's damper gains as dampers on top mounts (c in series with kb)"
 parameters:
   kb: 2e5                     # mount stiffness (N/m)
