@@ -246,7 +246,7 @@ static void hand_run(const bench_case *bc, counters *out)
             need(CVodeGetRootInfo(cv, found), "CVodeGetRootInfo");
             for (int i = 0; i < bc->n_roots; i++)
                 out->events += found[i] != 0;
-            if (bc->on_root(bc->data, N_VGetArrayPointer(y), found) &&
+            if (bc->on_root(bc->data, reached, N_VGetArrayPointer(y), found) &&
                 reached < bc->stop - eps) {
                 add_counters(cv, 1, out);
                 out->restarts++;
@@ -542,7 +542,7 @@ static void usage(void)
                     "  R: timing repeats for every case (default: by case size)\n"
                     "  NAME: run only that case (suspension, chain-10, chain-100, chain-500,\n"
                     "        chain-5000, chain-50000, chain-125000, scaling (the last four),\n"
-                    "        chain-100-cells, ball, saturation (the hybrid cases),\n"
+                    "        chain-100-cells, ball, saturation, quarter_car (the hybrid cases),\n"
                     "        whole (whole processes), format)\n"
                     "  DIR: where chain_N.yaml are (default " BENCH_MODELS_DIR ");\n"
                     "       the source tree (default " BENCH_SOURCE_DIR ")\n");
@@ -579,7 +579,7 @@ int main(int argc, char **argv)
     const long chain_n[N_CHAINS] = {10, 100, 500, 5000, 50000, 125000};
     const double chain_stop[N_CHAINS] = {40, 10, 1, 1, 1, 1};
     const int chain_repeats[N_CHAINS] = {10, 5, 5, 3, 3, 1};
-    bench_case cases[4 + N_CHAINS];
+    bench_case cases[5 + N_CHAINS];
     int n_cases = 0;
     cases[n_cases++] = (bench_case){.name = "suspension", .n = 4, .rhs = suspension_rhs,
                                     .data = &susp, .t0 = 0, .stop = 20, .dt = 0.01,
@@ -634,6 +634,24 @@ int main(int argc, char **argv)
                                     .start = saturated_start};
     snprintf(cases[n_cases - 1].model, sizeof cases[0].model,
              "%s/bench/models/saturated_oscillator.yaml", srcdir);
+    /* models/quarter_car.yaml: the fcn block's switches (the road's two
+       conditions, the tyre's max) and a dead zone, 5 functions, 4 states */
+    static quarter_car the_car = {.ms = 400, .mu = 40, .ks = 20000, .cs = 1500, .kt = 2e5,
+                                  .kb = 2e5, .gap = 0.05, .rebound_gap = 0.08, .h = 0.08,
+                                  .L = 0.5, .V = 10, .t_bump = 0.2};
+    static const int quarter_directions[] = {0, 0, 0, 0, 0};
+    the_car.bump_end = the_car.t_bump + the_car.L / the_car.V;
+    the_car.preload = (the_car.ms + the_car.mu) * 9.81;
+    the_car.inv_ms = 1 / the_car.ms;
+    cases[n_cases++] = (bench_case){.name = "quarter_car", .n = 4, .rhs = quarter_rhs,
+                                    .data = &the_car, .t0 = 0, .stop = 2, .dt = 0.001,
+                                    .rtol = 1e-10, .atol = 1e-12, .max_steps = 100000,
+                                    .repeats = 10, .warm = 1, .n_roots = 5,
+                                    .directions = quarter_directions,
+                                    .roots = quarter_roots, .on_root = quarter_root,
+                                    .start = quarter_start};
+    snprintf(cases[n_cases - 1].model, sizeof cases[0].model, "%s/models/quarter_car.yaml",
+             srcdir);
 
     printf("blocksim %s vs hand-written C on CVODE (BDF, Newton; dense LU with CVODE's\n"
            "difference-quotient Jacobian for small models, band LU with the Jacobian by\n"
@@ -644,7 +662,7 @@ int main(int argc, char **argv)
            BS_VERSION);
     idle_kb = in_child(NULL, -1).peak_kb;
     int bad = 0;
-    outcome done[4 + N_CHAINS] = {{0}};
+    outcome done[5 + N_CHAINS] = {{0}};
     for (int i = 0; i < n_cases; i++)
         if (!only || strcmp(cases[i].name, only) == 0 ||
             (strcmp(only, "scaling") == 0 && cases[i].scaling))

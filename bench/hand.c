@@ -16,6 +16,7 @@
  * by the direction of the crossing.
  */
 #include <math.h>
+#include <string.h>
 
 #include <sunmatrix/sunmatrix_band.h>
 
@@ -142,7 +143,7 @@ int ball_roots(sunrealtype t, N_Vector y, sunrealtype *g, void *user)
     return 0;
 }
 
-int ball_root(void *user, double *y, const int *found)
+int ball_root(void *user, double t, double *y, const int *found)
 {
     const ball *b = user;
     y[0] = -b->e * y[0];               /* the gain -restitution times v */
@@ -181,7 +182,7 @@ void saturated_start(void *user)
 /* As blocks/saturation.c's crossing(): rising through upper is above,
    falling back through it inside; falling through lower below, rising
    back through it inside. */
-int saturated_root(void *user, double *y, const int *found)
+int saturated_root(void *user, double t, double *y, const int *found)
 {
     saturated *s = user;
     int before = s->mode;
@@ -190,4 +191,106 @@ int saturated_root(void *user, double *y, const int *found)
     if (found[1])
         s->mode = found[1] < 0 ? -1 : 0;
     return s->mode != before;
+}
+
+/* ---- The quarter car ------------------------------------------------------------- */
+
+/* The road fcn "t > t_bump && t < t_bump + L/V ? h*sin(pi*V*(t - t_bump)/L) : 0"
+   with its modes held, as its program computes it (the product left to
+   right from pi; the bump's end folded when the model loads). */
+static double quarter_road(const quarter_car *q, double t)
+{
+    return q->mode[QC_ON_BUMP] && q->mode[QC_BEFORE_END]
+               ? q->h * sin(PI * q->V * (t - q->t_bump) / q->L) : 0;
+}
+
+/* The tyre's max(0, kt*(zr - zu) + (ms + mu)*g): the argument. */
+static double quarter_tyre_argument(const quarter_car *q, double t, const double *x)
+{
+    return q->kt * (quarter_road(q, t) - x[3]) + q->preload;
+}
+
+/* State [vs, zs, vu, zu], the integrators in the file's order. */
+int quarter_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
+{
+    const quarter_car *q = user;
+    const double *x = N_VGetArrayPointer(y);
+    double *dx = N_VGetArrayPointer(ydot);
+    double tyre = q->mode[QC_CONTACT] ? quarter_tyre_argument(q, t, x) : 0.0;
+    double compression = 0.0 + x[3] - x[1], rate = 0.0 + x[2] - x[0];
+    double spring_damper = q->ks * compression + q->cs * rate;
+    int stop = q->mode[QC_STOP];
+    double travel = stop > 0 ? compression - q->gap
+                    : stop < 0 ? compression - -q->rebound_gap : 0.0;
+    double body_force = 0.0 + spring_damper + q->kb * travel;
+    dx[0] = q->inv_ms * body_force;
+    dx[1] = x[0];
+    dx[2] = (tyre - body_force - q->preload) / q->mu;
+    dx[3] = x[2];
+    return 0;
+}
+
+/* The road's two (the second 1 until the first condition holds), the
+   tyre's 0 - argument, the dead zone's u - end and u - start. */
+int quarter_roots(sunrealtype t, N_Vector y, sunrealtype *g, void *user)
+{
+    const quarter_car *q = user;
+    const double *x = N_VGetArrayPointer(y);
+    double compression = 0.0 + x[3] - x[1];
+    g[0] = t - q->t_bump;
+    g[1] = q->mode[QC_ON_BUMP] ? t - q->bump_end : 1.0;
+    g[2] = 0 - quarter_tyre_argument(q, t, x);
+    g[3] = compression - q->gap;
+    g[4] = compression - -q->rebound_gap;
+    return 0;
+}
+
+void quarter_start(void *user)
+{
+    quarter_car *q = user;
+    q->mode[QC_ON_BUMP] = 0, q->mode[QC_BEFORE_END] = 1;
+    q->mode[QC_CONTACT] = 1, q->mode[QC_STOP] = 0;
+}
+
+/* At a root: the modes the crossings' directions say (as the blocks'
+   crossing()), then settled from the values until none changes, a tie
+   keeping the mode (as their set_mode()). */
+int quarter_root(void *user, double t, double *y, const int *found)
+{
+    quarter_car *q = user;
+    int *mode = q->mode, before[QC_MODES];
+    memcpy(before, mode, sizeof before);
+    if (found[0])
+        mode[QC_ON_BUMP] = found[0] > 0;
+    if (found[1])
+        mode[QC_BEFORE_END] = found[1] < 0;
+    if (found[2])
+        mode[QC_CONTACT] = found[2] < 0;
+    if (found[3])
+        mode[QC_STOP] = found[3] > 0 ? 1 : 0;
+    if (found[4])
+        mode[QC_STOP] = found[4] < 0 ? -1 : 0;
+    for (int changed = 1; changed;) {
+        int was[QC_MODES];
+        memcpy(was, mode, sizeof was);
+        double g0 = t - q->t_bump, g1 = t - q->bump_end;
+        mode[QC_ON_BUMP] = g0 > 0 ? 1 : g0 < 0 ? 0 : mode[QC_ON_BUMP];
+        if (mode[QC_ON_BUMP])
+            mode[QC_BEFORE_END] = g1 < 0 ? 1 : g1 > 0 ? 0 : mode[QC_BEFORE_END];
+        double g2 = 0 - (q->kt * (quarter_road(q, t) - y[3]) + q->preload);
+        mode[QC_CONTACT] = g2 < 0 ? 1 : g2 > 0 ? 0 : mode[QC_CONTACT];
+        double compression = 0.0 + y[3] - y[1], lo = -q->rebound_gap, hi = q->gap;
+        int m = mode[QC_STOP];
+        if (compression > hi)
+            m = 1;
+        else if (compression < lo)
+            m = -1;
+        else if (compression < hi && compression > lo)
+            m = 0;
+        else if ((m > 0 && compression < hi) || (m < 0 && compression > lo))
+            m = 0;
+        mode[QC_STOP] = m;
+        changed = memcmp(was, mode, sizeof was) != 0;
+    }
+    return memcmp(before, mode, sizeof before) != 0;
 }

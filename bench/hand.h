@@ -2,8 +2,9 @@
  * hand.h -- the benchmark's hand-written models: plain C right-hand sides
  * (and the chain's band Jacobian) of bench/models/suspension_road.yaml and
  * of bench/gen_chain.c's chain, for bench.c and hand_suspension.c; and the
- * two hybrid models (bench/models/ball.yaml, saturated_oscillator.yaml)
- * with their zero-crossing functions and what the blocks do at a root.
+ * hybrid models (bench/models/ball.yaml, saturated_oscillator.yaml,
+ * models/quarter_car.yaml) with their zero-crossing functions and what
+ * the blocks do at a root.
  */
 #ifndef BENCH_HAND_H
 #define BENCH_HAND_H
@@ -46,9 +47,9 @@ int chain_band_jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, voi
 /* ---- Hybrid models: root functions and what happens at a root ---- */
 
 /* A root handler: what the blocks do at a root CVODE returned (found as
-   CVodeGetRootInfo gives it) to the state y in place; 1 if it changed a
-   state or a mode, so that the solver must restart. */
-typedef int hand_root_fn(void *user, double *y, const int *found);
+   CVodeGetRootInfo gives it) at time t to the state y in place; 1 if it
+   changed a state or a mode, so that the solver must restart. */
+typedef int hand_root_fn(void *user, double t, double *y, const int *found);
 
 /* The bouncing ball of bench/models/ball.yaml: state [v, x], one root
    function x (falling), reset v := -e v there. */
@@ -58,7 +59,7 @@ typedef struct {
 
 int ball_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user);
 int ball_roots(sunrealtype t, N_Vector y, sunrealtype *g, void *user);
-int ball_root(void *user, double *y, const int *found);
+int ball_root(void *user, double t, double *y, const int *found);
 
 /* The saturated oscillator of bench/models/saturated_oscillator.yaml:
    state [v, x]; the saturation's mode (-1, 0, +1) and its two functions
@@ -71,6 +72,25 @@ typedef struct {
 int saturated_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user);
 int saturated_roots(sunrealtype t, N_Vector y, sunrealtype *g, void *user);
 void saturated_start(void *user);      /* the mode at the start: inside */
-int saturated_root(void *user, double *y, const int *found);
+int saturated_root(void *user, double t, double *y, const int *found);
+
+/* The quarter car of models/quarter_car.yaml: state [vs, zs, vu, zu]; the
+   road fcn's two conditions, the tyre's max(0, ...) and the bump stop's
+   dead zone, with the five functions the blocks give CVODE (road: t -
+   t_bump, t - bump_end; tyre: 0 - its argument; stop: u - end, u - start)
+   and their modes, as blocks/fcn.c's programs and dead_zone.c have them. */
+enum { QC_ON_BUMP, QC_BEFORE_END, QC_CONTACT, QC_STOP, QC_MODES };
+typedef struct {
+    double ms, mu, ks, cs, kt, kb;     /* masses, springs, damper            */
+    double gap, rebound_gap;           /* the dead zone: end, -start         */
+    double h, L, V, t_bump, bump_end;  /* the road; bump_end = t_bump + L/V  */
+    double preload, inv_ms;            /* (ms + mu) g, and the gain 1/ms     */
+    int mode[QC_MODES];                /* the switches' modes: change in a run */
+} quarter_car;
+
+int quarter_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user);
+int quarter_roots(sunrealtype t, N_Vector y, sunrealtype *g, void *user);
+void quarter_start(void *user);        /* before the bump, in contact, stop open */
+int quarter_root(void *user, double t, double *y, const int *found);
 
 #endif
