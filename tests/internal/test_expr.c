@@ -9,6 +9,7 @@
  */
 #include "test.h"
 #include "base/expr.h"
+#include "base/expr_program.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -520,5 +521,76 @@ void test_expr_poly_errors(void)
     POLY_ERROR("s^2 + #", v, 6, "unexpected character '#'");
     POLY_ERROR("1e300*s^2*1e300", v, 9, "result is not finite");
     POLY_ERROR("", v, 0, "empty expression");
+    bs_vars_free(v);
+}
+
+/* ---- Compiled programs (expr_compile.c): what becomes a switch ---------- */
+
+/* Compile text with k = 3 and two inputs (u1 [unless one], u2); check the
+   switches, zero-crossing functions and stack depth the program has. */
+static void expect_program(const char *file, int line, const char *text, int n_inputs,
+                           int switches, int functions, int stack)
+{
+    bs_vars *v = bs_vars_new();
+    bs_arena arena = {0};
+    struct bs_program *p = NULL;
+    bs_expr_error err;
+    if (!v || bs_vars_set(v, "k", 3) != 0) {
+        bs_test_fail(file, line, "out of memory");
+    } else if (bs_expr_compile(text, v, n_inputs, &arena, &p, &err) != 0) {
+        bs_test_fail(file, line, "\"%s\": unexpected error at %d: %s", text, err.offset,
+                     err.message);
+    } else if (p->n_switches != switches || p->n_zc != functions || p->stack != stack) {
+        bs_test_fail(file, line, "\"%s\": %d switches, %d functions, stack %d; want %d, %d, %d",
+                     text, p->n_switches, p->n_zc, p->stack, switches, functions, stack);
+    }
+    bs_arena_free(&arena);
+    bs_vars_free(v);
+}
+#define EXPECT_PROGRAM(text, n, sw, zc, st) expect_program(__FILE__, __LINE__, text, n, sw, zc, st)
+
+void test_expr_programs(void)
+{
+    EXPECT_PROGRAM("k*u^2 + sin(t)", 1, 0, 0, 3);            /* smooth: no switch */
+    EXPECT_PROGRAM("max(0, k*u)", 1, 1, 1, 3);
+    EXPECT_PROGRAM("max(0, u, -u)", 1, 2, 2, 2);              /* folded left: two pairs */
+    EXPECT_PROGRAM("abs(u1) + sign(u2)", 2, 2, 2, 2);
+    EXPECT_PROGRAM("floor(t) + ceil(t)", 0, 2, 4, 2);         /* two functions each */
+    EXPECT_PROGRAM("u > 0 ? 2*u : 0", 1, 1, 1, 2);
+    EXPECT_PROGRAM("u1 > 0 && u2 < 1 ? 1 : 0", 2, 2, 2, 2);
+    EXPECT_PROGRAM("u ? 1 : 2", 1, 1, 1, 2);                  /* u != 0 */
+    EXPECT_PROGRAM("noevent(max(0, u) + abs(u))", 1, 0, 0, 2);
+    EXPECT_PROGRAM("k > 1 ? abs(u) : max(0, u)", 1, 1, 1, 1); /* a constant condition: one branch */
+    EXPECT_PROGRAM("sqrt(k^2 + 16) * u", 1, 0, 0, 2);         /* folded to 5 */
+    EXPECT_PROGRAM("k*t", 0, 0, 0, 2);
+}
+
+void test_expr_program_errors(void)
+{
+    static const struct { const char *text; int n, offset; const char *message; } cases[] = {
+        {"u + 1", 0, 0, "'u': the block has no inputs (inputs: 1 gives it u)"},
+        {"u1 + 1", 1, 0, "'u1': the block has one input, u (inputs: N gives it u1 .. uN)"},
+        {"u1 - u", 2, 5, "'u': the block has 2 inputs, u1 .. u2"},
+        {"u1 + u3", 2, 5, "'u3': the block has 2 inputs, u1 .. u2 (inputs: 3 gives it a u3)"},
+        {"u[u]", 1, 2, "an index must be a constant (a number or an expression of parameters)"},
+        {"u[0]", 1, 2, "an index must be a whole number from 1, not 0"},
+        {"t[1]", 1, 0, "'t' is the time: it takes no index"},
+        {"kk*u", 1, 0, "unknown name 'kk' (did you mean 'k'?)"},
+        {"u + sqrt(-k)", 1, 4, "sqrt of a negative number"},
+    };
+    bs_vars *v = bs_vars_new();
+    CHECK(v && bs_vars_set(v, "k", 3) == 0);
+    for (size_t i = 0; v && i < sizeof cases / sizeof cases[0]; i++) {
+        bs_arena arena = {0};
+        struct bs_program *p = NULL;
+        bs_expr_error err;
+        if (bs_expr_compile(cases[i].text, v, cases[i].n, &arena, &p, &err) == 0)
+            bs_test_fail(__FILE__, __LINE__, "\"%s\" compiled", cases[i].text);
+        else if (err.offset != cases[i].offset || strcmp(err.message, cases[i].message) != 0)
+            bs_test_fail(__FILE__, __LINE__, "\"%s\": at %d \"%s\", want at %d \"%s\"",
+                         cases[i].text, err.offset, err.message, cases[i].offset,
+                         cases[i].message);
+        bs_arena_free(&arena);
+    }
     bs_vars_free(v);
 }
