@@ -71,6 +71,20 @@ X(test_delay_step)
 X(test_delay_suspension)
 X(test_delay_settled_start)
 
+/* sources (issue 8): test_sources.c */
+X(test_sources_edges)
+X(test_sources_pulse_no_drift)
+X(test_sources_pulse_json)
+X(test_sources_lookup)
+X(test_sources_csv)
+X(test_sources_csv_distance)
+X(test_sources_white_noise)
+X(test_sources_bump)
+X(test_sources_iso8608)
+X(test_suspension_bump)
+X(test_swap_speed_bump)
+X(test_suspension_random_road)
+
 /* sinks (scope, psd): test_sinks.c */
 X(test_sinks_periodogram)
 X(test_sinks_welch)
@@ -82,6 +96,7 @@ X(test_sinks_many_tables)
 /* tables as .npy and .mat files: test_formats.c */
 X(test_formats_npy)
 X(test_formats_mat)
+X(test_formats_mat_second_reader)
 X(test_formats_cli)
 
 /* engine: loading, scheduling, solver: test_engine.c */
@@ -125,6 +140,8 @@ X(test_faults_sigterm_sweep)
 X(test_limits_every_bad_model_says_why)
 X(test_limits_every_block_type_from_defaults)
 X(test_limits_dense_jacobian)
+X(test_limits_out_of_address_space)
+X(test_limits_file_size)
 X(test_limits_not_a_file)
 
 /* bad models: test_bad.c */
@@ -195,6 +212,7 @@ X(test_plot_partial)
 X(test_plot_command)
 X(test_plot_report)
 X(test_plot_marks_by_part)
+X(test_plot_freqresp_marks)
 X(test_plot_refusals)
 X(test_plot_units)
 X(test_plot_spectra)

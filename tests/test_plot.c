@@ -769,6 +769,21 @@ void test_plot_options(void)
     CHECK(svg && strstr(svg, "<bs:mark x=\"6.53451\" label=\"mode2\"/>") != NULL);
     free(svg);
 
+    /* run's --from/--to are a time window: the scopes' pictures show it,
+       the spectra's keep their whole frequency range (0.05 Hz to the
+       Nyquist frequency, 500 Hz) rather than reading seconds as rad/s */
+    snprintf(args, sizeof args, "run models/suspension.yaml --stop-time 20 --plot --from 5 "
+             "--to 8 --out '%s/run_window'", dir);
+    CHECK(bs_test_cli(args, "plot_opt_run_window") == 0);
+    svg = svg_of("plot_opt/run_window", "fig11_bounce.svg");
+    CHECK_ATTR(svg, 1, "x-from", "5");
+    CHECK_ATTR(svg, 1, "x-to", "8");
+    free(svg);
+    svg = svg_of("plot_opt/run_window", "fig3_bounce_psd.svg");
+    CHECK_ATTR(svg, 1, "x-title", "f [Hz]");
+    CHECK_ATTR(svg, 1, "x-to", "500");
+    free(svg);
+
     /* --plot adds pictures, not words */
     const char *variants[][2] = {
         {"run models/example.yaml --out '%s/plain'",
@@ -879,4 +894,39 @@ void test_plot_marks_by_part(void)
     CHECK(strstr(svg, "fig8_y1") == NULL);
     CHECK(strstr(svg, "fig11_y1") == NULL);
     free(svg);
+}
+
+/* freqresp --plot --marks --freq-unit rad/s: the Bode plot of Figure
+   11's car in rad/s, marked with its own part's damped frequencies (the
+   reference's 4.967586354 and 6.168110393 rad/s) and its road sine
+   (2 pi V / lambda = 2 pi (50 / 3.6) / 5 = 17.4533 rad/s), on both panels,
+   and nothing of Figure 8's road; the two flags without --plot are a
+   usage error. */
+void test_plot_freqresp_marks(void)
+{
+    char args[2048];
+    snprintf(args, sizeof args, "freqresp models/suspension.yaml --input fig11_y1 --output "
+             "fig11_x,fig11_theta --csv '%s/bode_marks.csv' --plot --marks --freq-unit rad/s",
+             bs_test_tmpdir);
+    CHECK(bs_test_cli(args, "freqresp_marks") == 0);
+    char *svg = tmp_text("bode_marks.svg");
+    CHECK(svg != NULL);
+    if (!svg)
+        return;
+    CHECK_ATTR(svg, 1, "x-title", "ω [rad/s]");
+    CHECK_ATTR(svg, 2, "x-title", "ω [rad/s]");
+    const char *want[] = {"<bs:mark x=\"4.96759\" label=\"mode 1\"/>",
+                          "<bs:mark x=\"6.16811\" label=\"mode 2\"/>",
+                          "<bs:mark x=\"17.4533\" label=\"fig11_y1\"/>"};
+    for (int i = 0; i < 3; i++) {
+        const char *first = strstr(svg, want[i]);
+        CHECK(first && strstr(first + 1, want[i]));          /* on both panels */
+    }
+    CHECK(strstr(svg, "fig8_y1") == NULL);
+    free(svg);
+    CHECK(bs_test_cli("freqresp models/suspension.yaml --input fig11_y1 --output fig11_x "
+                      "--marks", "freqresp_marks_alone") == 2);
+    CHECK(strstr(bs_test_text("freqresp_marks_alone", "err"), "give --plot") != NULL);
+    CHECK(bs_test_cli("freqresp models/suspension.yaml --input fig11_y1 --output fig11_x "
+                      "--csv x.csv --plot --freq-unit khz", "freqresp_bad_unit") == 2);
 }

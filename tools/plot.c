@@ -543,15 +543,6 @@ static int steady_bands(const bs_results *r, const bs_table *t, bs_plot_band *ba
     return n;
 }
 
-/* The block index (file order) of the block named `name`, or -1. */
-static int block_index(const bs_model *m, const char *name)
-{
-    for (int i = 0; i < bs_model_block_count(m); i++)
-        if (strcmp(bs_model_block_name(m, i), name) == 0)
-            return i;
-    return -1;
-}
-
 int bs_plot_results(const bs_results *r, const bs_model *m, const bs_plot_options *opt,
                     int bands)
 {
@@ -583,6 +574,8 @@ int bs_plot_results(const bs_results *r, const bs_model *m, const bs_plot_option
         bs_plot_table drawn = {names, units, cols, bs_table_rows(t), bs_table_data(t)};
         bs_plot_options o = opt ? *opt : bs_plot_defaults();
         o.name = bs_table_block(t);
+        if (strcmp(names[0], "t") != 0)
+            o.from = o.to = NAN;  /* run's --from/--to are times: not a spectrum's x */
         const double *from = m ? bs_model_block_numbers(m, o.name, "plot_from", NULL, NULL)
                                : NULL;
         const double *to = m ? bs_model_block_numbers(m, o.name, "plot_to", NULL, NULL) : NULL;
@@ -595,7 +588,7 @@ int bs_plot_results(const bs_results *r, const bs_model *m, const bs_plot_option
             o.n_bands = steady_bands(r, t, band, cols);
         }
         if (o.n_marks) {          /* a part's marks on its own tables only */
-            int b = parts ? block_index(m, o.name) : -1;
+            int b = parts ? bs_model_block_index(m, o.name) : -1;
             int part = b >= 0 ? bs_parts_of_block(parts, b) : -1;
             int n = 0;
             for (int k = 0; k < o.n_marks && n < 64; k++)
