@@ -43,6 +43,8 @@ typedef struct {
                                   in the model's arena; last, since
                                   bs_model_same_structure compares the
                                   fields before zc_direction             */
+    const bs_program **programs; /* the expressions it compiled, in order     */
+    int n_programs, cap_programs;
 } bs_block_hybrid;
 
 struct bs_block {

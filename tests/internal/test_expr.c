@@ -9,6 +9,7 @@
  */
 #include "test.h"
 #include "base/expr.h"
+#include "base/expr_program.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -342,6 +343,74 @@ void test_expr_math_errors(void)
     bs_vars_free(v);
 }
 
+/* ---- Comparisons, logic and choices ------------------------------------- */
+
+/* Comparisons are 1 or 0; && and || short-circuit, c ? a : b takes one
+   branch (so a guarded sqrt of a negative number is no error), and their
+   precedence is C's below the arithmetic; sign and noevent are functions
+   of numbers too. */
+void test_expr_logic(void)
+{
+    bs_vars *v = bs_vars_new();
+    CHECK(v != NULL);
+    CHECK(bs_vars_set(v, "a", 2) == 0);
+    CHECK(bs_vars_set(v, "b", -1) == 0);
+    VALUE("a < 3", v, 1);
+    VALUE("a <= 2", v, 1);
+    VALUE("a > 2", v, 0);
+    VALUE("a >= 2", v, 1);
+    VALUE("a == 2", v, 1);
+    VALUE("a != 2", v, 0);
+    VALUE("1 + 2 < 4", v, 1);                /* arithmetic binds tighter */
+    VALUE("2*(a > 1) + 1", v, 3);
+    VALUE("a > 1 && b > 0", v, 0);
+    VALUE("a > 1 || b > 0", v, 1);
+    VALUE("a > 1 && b < 0 && 3", v, 1);
+    VALUE("0 || 0 || 5", v, 1);
+    VALUE("0 || a < 1 && 1", v, 0);          /* && binds tighter than || */
+    VALUE("!0", v, 1);
+    VALUE("!a", v, 0);
+    VALUE("!!a", v, 1);
+    VALUE("!a + 1", v, 1);                   /* ! is unary, as in C */
+    VALUE("a > 0 ? 10 : 20", v, 10);
+    VALUE("b > 0 ? 10 : 20", v, 20);
+    VALUE("b ? 10 : 20", v, 10);             /* a number as a condition: not 0 */
+    VALUE("a > 3 ? 1 : a > 1 ? 2 : 3", v, 2);  /* right-associative */
+    VALUE("a > 0 || b > 0 ? 1 : 2", v, 1);
+    VALUE("1 + (a > 0 ? 1 : 2) * 3", v, 4);
+    VALUE("b >= 0 ? sqrt(b) : -b", v, 1);     /* the branch not taken is not evaluated */
+    VALUE("b > 0 && sqrt(b) > 1", v, 0);
+    VALUE("sign(-3) + 2*sign(0) + 4*sign(a)", v, 3);
+    VALUE("noevent(max(a, 3))", v, 3);
+    ERROR("1 < 2 < 3", v, 6, "comparisons do not chain: write a < b && b < c");
+    ERROR("a = 2", v, 2, "unexpected character '=' ('==' compares)");
+    ERROR("a & b", v, 2, "unexpected character '&' ('&&' is and)");
+    ERROR("a | b", v, 2, "unexpected character '|' ('||' is or)");
+    ERROR("a ? 1", v, 5, "expected ':' (a ? b : c)");
+    ERROR("a ? 1 : ", v, 8, "unexpected end of expression");
+    ERROR("a > 0 ? 1 : zzzz", v, 12, "unknown name 'zzzz'");  /* checked, though not taken */
+    ERROR("0 && sqr(4)", v, 5, "unknown function 'sqr' (did you mean 'sqrt'?)");
+    ERROR("a[1]", v, 0, "'a' is a number: it takes no index");
+    ERROR("u[1]", v, 0, "unknown name 'u'");
+    ERROR("a[1", v, 3, "expected ']'");
+    ERROR("a <= ", v, 5, "unexpected end of expression");
+    ERROR("a && || b", v, 5, "unexpected '||'");
+    ERROR(":", v, 0, "unexpected ':'");
+    ERROR("noevent(1, 2)", v, 0, "noevent takes 1 argument, got 2");
+    char deep[1200];                         /* nested choices are bounded too */
+    size_t n = 0;
+    for (int i = 0; i < 300; i++)
+        n += (size_t)snprintf(deep + n, sizeof deep - n, "a?");
+    strcpy(deep + n, "1:2");
+    ERROR(deep, v, 400, "expression is nested too deeply (more than 200 levels)");
+    POLY("(a > 1 ? s : 1) + 1", v, 0, 1, 1);
+    POLY_ERROR("s < 1", v, 0, "cannot compare a polynomial in s");
+    POLY_ERROR("s ? 1 : 2", v, 0, "cannot test a polynomial in s");
+    POLY_ERROR("1 && s", v, 5, "cannot apply && to a polynomial in s");
+    POLY_ERROR("!s", v, 1, "cannot apply ! to a polynomial in s");
+    bs_vars_free(v);
+}
+
 void test_expr_closest_name(void)
 {
     const char *const names[] = {"k1", "k2", "mass", "damping", "pi"};
@@ -452,5 +521,76 @@ void test_expr_poly_errors(void)
     POLY_ERROR("s^2 + #", v, 6, "unexpected character '#'");
     POLY_ERROR("1e300*s^2*1e300", v, 9, "result is not finite");
     POLY_ERROR("", v, 0, "empty expression");
+    bs_vars_free(v);
+}
+
+/* ---- Compiled programs (expr_compile.c): what becomes a switch ---------- */
+
+/* Compile text with k = 3 and two inputs (u1 [unless one], u2); check the
+   switches, zero-crossing functions and stack depth the program has. */
+static void expect_program(const char *file, int line, const char *text, int n_inputs,
+                           int switches, int functions, int stack)
+{
+    bs_vars *v = bs_vars_new();
+    bs_arena arena = {0};
+    struct bs_program *p = NULL;
+    bs_expr_error err;
+    if (!v || bs_vars_set(v, "k", 3) != 0) {
+        bs_test_fail(file, line, "out of memory");
+    } else if (bs_expr_compile(text, v, n_inputs, &arena, &p, &err) != 0) {
+        bs_test_fail(file, line, "\"%s\": unexpected error at %d: %s", text, err.offset,
+                     err.message);
+    } else if (p->n_switches != switches || p->n_zc != functions || p->stack != stack) {
+        bs_test_fail(file, line, "\"%s\": %d switches, %d functions, stack %d; want %d, %d, %d",
+                     text, p->n_switches, p->n_zc, p->stack, switches, functions, stack);
+    }
+    bs_arena_free(&arena);
+    bs_vars_free(v);
+}
+#define EXPECT_PROGRAM(text, n, sw, zc, st) expect_program(__FILE__, __LINE__, text, n, sw, zc, st)
+
+void test_expr_programs(void)
+{
+    EXPECT_PROGRAM("k*u^2 + sin(t)", 1, 0, 0, 3);            /* smooth: no switch */
+    EXPECT_PROGRAM("max(0, k*u)", 1, 1, 1, 3);
+    EXPECT_PROGRAM("max(0, u, -u)", 1, 2, 2, 2);              /* folded left: two pairs */
+    EXPECT_PROGRAM("abs(u1) + sign(u2)", 2, 2, 2, 2);
+    EXPECT_PROGRAM("floor(t) + ceil(t)", 0, 2, 4, 2);         /* two functions each */
+    EXPECT_PROGRAM("u > 0 ? 2*u : 0", 1, 1, 1, 2);
+    EXPECT_PROGRAM("u1 > 0 && u2 < 1 ? 1 : 0", 2, 2, 2, 2);
+    EXPECT_PROGRAM("u ? 1 : 2", 1, 1, 1, 2);                  /* u != 0 */
+    EXPECT_PROGRAM("noevent(max(0, u) + abs(u))", 1, 0, 0, 2);
+    EXPECT_PROGRAM("k > 1 ? abs(u) : max(0, u)", 1, 1, 1, 1); /* a constant condition: one branch */
+    EXPECT_PROGRAM("sqrt(k^2 + 16) * u", 1, 0, 0, 2);         /* folded to 5 */
+    EXPECT_PROGRAM("k*t", 0, 0, 0, 2);
+}
+
+void test_expr_program_errors(void)
+{
+    static const struct { const char *text; int n, offset; const char *message; } cases[] = {
+        {"u + 1", 0, 0, "'u': the block has no inputs (inputs: 1 gives it u)"},
+        {"u1 + 1", 1, 0, "'u1': the block has one input, u (inputs: N gives it u1 .. uN)"},
+        {"u1 - u", 2, 5, "'u': the block has 2 inputs, u1 .. u2"},
+        {"u1 + u3", 2, 5, "'u3': the block has 2 inputs, u1 .. u2 (inputs: 3 gives it a u3)"},
+        {"u[u]", 1, 2, "an index must be a constant (a number or an expression of parameters)"},
+        {"u[0]", 1, 2, "an index must be a whole number from 1, not 0"},
+        {"t[1]", 1, 0, "'t' is the time: it takes no index"},
+        {"kk*u", 1, 0, "unknown name 'kk' (did you mean 'k'?)"},
+        {"u + sqrt(-k)", 1, 4, "sqrt of a negative number"},
+    };
+    bs_vars *v = bs_vars_new();
+    CHECK(v && bs_vars_set(v, "k", 3) == 0);
+    for (size_t i = 0; v && i < sizeof cases / sizeof cases[0]; i++) {
+        bs_arena arena = {0};
+        struct bs_program *p = NULL;
+        bs_expr_error err;
+        if (bs_expr_compile(cases[i].text, v, cases[i].n, &arena, &p, &err) == 0)
+            bs_test_fail(__FILE__, __LINE__, "\"%s\" compiled", cases[i].text);
+        else if (err.offset != cases[i].offset || strcmp(err.message, cases[i].message) != 0)
+            bs_test_fail(__FILE__, __LINE__, "\"%s\": at %d \"%s\", want at %d \"%s\"",
+                         cases[i].text, err.offset, err.message, cases[i].offset,
+                         cases[i].message);
+        bs_arena_free(&arena);
+    }
     bs_vars_free(v);
 }
