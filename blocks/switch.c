@@ -6,9 +6,12 @@
  * "!=0" (u2 nonzero).  The mode of each element (1: in1, 0: in3) decides
  * the output; u2 - threshold is the zero-crossing function that says
  * where it changes (for "!=0", +1 where u2 is nonzero and -1 where it is
- * zero, which the root finding brackets like any sign change).  The
- * criterion is exact at the threshold, so set_mode needs no tie rule:
- * where u2 sits exactly on it, the engine's look ahead decides.
+ * zero, which the root finding brackets like any sign change).  On a tie
+ * (u2 exactly on the threshold) set_mode keeps the mode: the crossing's
+ * direction set it (rising: in1), and a root located exactly on the
+ * threshold must not undo it; a control that starts on the threshold
+ * and stays there (the mode not yet set) takes the criterion as written.
+ * The criterion is read once, in setup, into what the model keeps.
  */
 #include <string.h>
 
@@ -34,12 +37,18 @@ static int criterion(const bs_value *v)
     return -1;
 }
 
+#define NOT_SET (-1)        /* a mode before the first settling */
+
 static int setup(bs_setup *s)
 {
     const bs_value *crit = bs_setup_param(s, P_CRITERION);
     if (criterion(crit) < 0)
         return bs_setup_error(s, crit, "criterion must be \">=\", \">\" or \"!=0\", not '%s'",
                               crit->str);
+    int *kept = bs_setup_keep(s, sizeof *kept, "its criterion");
+    if (!kept)
+        return -1;
+    *kept = criterion(crit);
     if (bs_setup_ports(s, 3, 1) < 0)
         return -1;
     bs_setup_input_name(s, 0, "in1");
@@ -64,27 +73,42 @@ static double control(const bs_ctx *c, int e)
     return c->u[1][c->uw[1] == 1 ? 0 : e];
 }
 
-static int passes(const bs_ctx *c, int e)
+static int kind(const bs_ctx *c)
+{
+    return *(const int *)bs_block_kept(c);
+}
+
+static int init(bs_ctx *c)
+{
+    for (int e = 0; e < c->nmode; e++)
+        c->mode[e] = NOT_SET;
+    return 0;
+}
+
+/* The mode of element e from its control; mode is its present one */
+static int passes(const bs_ctx *c, int e, int mode)
 {
     double u = control(c, e), thr = c->p[P_THRESHOLD].num;
-    switch (criterion(&c->p[P_CRITERION])) {
-    case GE: return u >= thr;
-    case GT: return u > thr;
-    default: return u != 0;
-    }
+    int k = kind(c);
+    if (k == NE)
+        return u != 0;
+    if (u != thr)
+        return u > thr;
+    return mode != NOT_SET ? mode : k == GE;     /* a tie */
 }
 
 static void output(bs_ctx *c)
 {
     for (int e = 0; e < c->nmode; e++) {
-        int p = c->mode[e] ? 0 : 2;
+        int on = c->mode[e] == NOT_SET ? passes(c, e, NOT_SET) : c->mode[e];
+        int p = on ? 0 : 2;
         c->y[0][e] = c->u[p][c->uw[p] == 1 ? 0 : e];
     }
 }
 
 static void zero_crossings(bs_ctx *c)
 {
-    int ne = criterion(&c->p[P_CRITERION]) == NE;
+    int ne = kind(c) == NE;
     for (int e = 0; e < c->nzc; e++)
         c->zc[e] = ne ? (control(c, e) != 0 ? 1.0 : -1.0) : control(c, e) - c->p[P_THRESHOLD].num;
 }
@@ -93,7 +117,7 @@ static int set_mode(bs_ctx *c)
 {
     int changed = 0;
     for (int e = 0; e < c->nmode; e++) {
-        int m = passes(c, e);
+        int m = passes(c, e, c->mode[e]);
         changed |= m != c->mode[e];
         c->mode[e] = m;
     }
@@ -102,7 +126,10 @@ static int set_mode(bs_ctx *c)
 
 static void crossing(bs_ctx *c, const int *dir)
 {
-    set_mode(c);
+    int ne = kind(c) == NE;
+    for (int e = 0; e < c->nmode; e++)
+        if (dir[e])
+            c->mode[e] = ne ? control(c, e) != 0 : dir[e] > 0;
 }
 
 const bs_block_type bs_switch_block = {
@@ -112,6 +139,7 @@ const bs_block_type bs_switch_block = {
     .params = params,
     .setup = setup,
     .widths = widths,
+    .init = init,
     .output = output,
     .zero_crossings = zero_crossings,
     .crossing = crossing,

@@ -298,9 +298,12 @@ static double top_cosine_area(double t)
    second is 2 sin(t + pi/2), so its integral is clipped_area's from pi/2);
    switched by the control [sin t, 0.5] against 0.5 with >= (the second
    element always passes: 2 cos t) and with !=0 (both pass: v), and by >
-   under the scalar control 0.5 (neither passes: 0); max(v, 1/2); every
-   integral within 1e-9 at every output time, >='s events where
-   sin t = 1/2, none for >. */
+   under the scalar control 0.5 (neither passes: 0), and by > under
+   [sin t, 0.5] (gt2: the first element passes where sin t > 1/2, the
+   crossing's direction deciding even where the located root sits exactly
+   on the threshold; the second never); max(v, 1/2); every integral within
+   1e-9 at every output time, >='s and gt2's events where sin t = 1/2,
+   none for gt. */
 void test_hybrid_vectors(void)
 {
     int rc;
@@ -310,26 +313,29 @@ void test_hybrid_vectors(void)
     const bs_table *tb = r ? bs_results_find_table(r, "sc") : NULL;
     const char *labels[] = {"clip_area[1]", "clip_area[2]", "gt_area[1]", "gt_area[2]",
                             "ge_area[1]", "ge_area[2]", "top_area[1]", "top_area[2]",
-                            "ne_area[1]", "ne_area[2]"};
-    int col[10], found = tb != NULL;
-    for (int k = 0; k < 10; k++)
+                            "ne_area[1]", "ne_area[2]", "gt2_area[1]", "gt2_area[2]"};
+    int col[12], found = tb != NULL;
+    for (int k = 0; k < 12; k++)
         found &= (col[k] = tb ? bs_table_column(tb, labels[k]) : -1) > 0;
     CHECK(found && bs_table_rows(tb) == 601);
-    double worst[10] = {0};
+    double worst[12] = {0};
     for (long i = 0; found && i < bs_table_rows(tb); i++) {
         const double *row = bs_table_data(tb) + i * bs_table_columns(tb);
         double t = row[0];
-        double want[10] = {1 - cos(t), clipped_area(t + PI / 2) - clipped_area(PI / 2),
+        double want[12] = {1 - cos(t), clipped_area(t + PI / 2) - clipped_area(PI / 2),
                            0, 0, upper_sine_area(t), 2 * sin(t),
-                           top_sine_area(t), top_cosine_area(t), 1 - cos(t), 2 * sin(t)};
-        for (int k = 0; k < 10; k++)
+                           top_sine_area(t), top_cosine_area(t), 1 - cos(t), 2 * sin(t),
+                           upper_sine_area(t), 0};
+        for (int k = 0; k < 12; k++)
             worst[k] = fmax(worst[k], fabs(row[col[k]] - want[k]));
     }
-    for (int k = 0; k < 10; k++)
+    for (int k = 0; k < 12; k++)
         CHECK_CLOSE(worst[k], 0, 0, 1e-9);
     CHECK_CLOSE(bs_test_event_time(r, "ge", 0, 1, 0), PI / 6, 0, 1e-9);
     CHECK_CLOSE(bs_test_event_time(r, "ge", 0, -1, 0), 5 * PI / 6, 0, 1e-9);
     CHECK(bs_test_event_count(r, "gt", -2, 0) == 0);
+    CHECK_CLOSE(bs_test_event_time(r, "gt2", 0, 1, 0), PI / 6, 0, 1e-9);
+    CHECK_CLOSE(bs_test_event_time(r, "gt2", 0, -1, 0), 5 * PI / 6, 0, 1e-9);
     bs_results_free(r);
 }
 

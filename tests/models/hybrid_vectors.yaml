@@ -2,7 +2,9 @@
 # [sin t, 2 cos t] clipped; switched by >= and by !=0 under the control
 # [sin t, 0.5], whose second element sits on the threshold 0.5, and by >
 # under the scalar control 0.5 (on the threshold: in3 everywhere), in3 a
-# scalar 0; and the max of v and 0.5; each integrated element by element.
+# scalar 0; by > again (gt2) under [sin t, 0.5], whose first element's
+# crossings the root finding may land exactly on the threshold; and the
+# max of v and 0.5; each integrated element by element.
 simulation:
   stop: 6
   rtol: 1e-12
@@ -38,6 +40,10 @@ blocks:
   ge:
     type: switch
     threshold: 0.5
+  gt2:
+    type: switch
+    criterion: ">"
+    threshold: 0.5
   ne:
     type: switch
     criterion: "!=0"
@@ -54,9 +60,11 @@ blocks:
     type: integrator
   ne_area:
     type: integrator
+  gt2_area:
+    type: integrator
   sc:
     type: scope
-    inputs: 5
+    inputs: 6
 connections:
   - from: s
     to: [v.1, control.1]
@@ -65,11 +73,15 @@ connections:
   - from: half
     to: [control.2, gt.control]
   - from: v
-    to: [clip, gt.in1, ge.in1, ne.in1, top.1]
+    to: [clip, gt.in1, ge.in1, ne.in1, top.1, gt2.in1]
   - from: control
-    to: [ge.control, ne.control]
+    to: [ge.control, ne.control, gt2.control]
   - from: zero
-    to: [gt.in3, ge.in3, ne.in3]
+    to: [gt.in3, ge.in3, ne.in3, gt2.in3]
+  - from: gt2
+    to: gt2_area
+  - from: gt2_area
+    to: sc.6
   - from: half
     to: top.2
   - from: clip
