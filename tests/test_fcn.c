@@ -83,6 +83,29 @@ void test_fcn_events(void)
     bs_results_free(r);
 }
 
+/* tests/models/fcn_vector.yaml: three texts over u = [sin t, cos t], so
+   each text's modes and functions follow the last one's, two elements
+   each, and each element's crossings are its own: the integrals over
+   [0, 10 pi] against the closed forms 10, 10, 20, 20, 5 pi, 5 pi (a
+   constant condition is 1, u > 0 && 2 too), and of floor(-t) = -ceil(t)
+   falling through a whole number at each t = k and ceil(t) rising,
+   -+(1 + ... + 31 + 32 (T - 31)) (1e-9). */
+void test_fcn_vector_events(void)
+{
+    int rc;
+    bs_error err;
+    bs_results *r = bs_test_run_memory("tests/models/fcn_vector.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    double T = 10 * PI, stairs = 31 * 32 / 2 + 32 * (T - 31);
+    const char *label[] = {"i[1]", "i[2]", "i[3]", "i[4]", "i[5]", "i[6]"};
+    const double want[] = {10, 10, 20, 20, 5 * PI, 5 * PI};
+    for (int k = 0; k < 6; k++)
+        CHECK_CLOSE(RESULT(r, "sc", label[k], "final"), want[k], 0, 1e-9);
+    CHECK_CLOSE(RESULT(r, "sc", "ig", "final"), -stairs, 0, 1e-9);
+    CHECK_CLOSE(RESULT(r, "sc", "ih", "final"), stairs, 0, 1e-9);
+    bs_results_free(r);
+}
+
 /* ---- The quarter car: lift-off against a second method ---------------------------
  *
  * models/quarter_car.yaml integrated here by the classical Runge-Kutta

@@ -13,6 +13,7 @@
  * each) for the noise and the random road.
  */
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "json_read.h"
@@ -310,6 +311,102 @@ void test_sources_white_noise(void)
     bs_results_free(a);
     bs_results_free(b);
     bs_results_free(c);
+}
+
+/* ---- Sources that start at t0, or long after it ---------------------------- */
+
+static double from_t0_ramp(double t) { return 1 + 2 * t; }
+static double from_t0_chirp(double t)
+{
+    return sin(2 * pi * (t <= 1 ? t + t * t : 2 + 3 * (t - 1)));
+}
+static double late_series(double t)
+{
+    if (t < 0.5)
+        return 2;
+    if (t < 1)
+        return 2 + 4 * (t - 0.5);
+    if (t < 1.5)
+        return 4 - 6 * (t - 1);
+    return 1;
+}
+
+/* tests/models/sources_from_t0.yaml: a ramp and a chirp starting at t0
+   follow their closed forms from the first row (1e-12; no event turns
+   them on, init must); a pulse train three periods away rises first at
+   its delay, 1 s, then every 0.3 s, falling 0.15 s after each rise
+   (1e-15, computed from the whole numbers; the first edge found from a period number below 0); a series
+   whose first sample is at 0.5 s is its first value before that. */
+void test_sources_from_t0(void)
+{
+    int rc;
+    bs_error err;
+    bs_results *r = bs_test_run_memory("tests/models/sources_from_t0.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    CHECK_CLOSE(worst_error(r, "sc", "r", from_t0_ramp), 0, 0, 1e-12);
+    CHECK_CLOSE(worst_error(r, "sc", "c", from_t0_chirp), 0, 0, 1e-12);
+    CHECK_CLOSE(worst_error(r, "sc", "f", late_series), 0, 0, 1e-12);
+    /* rises at 1, 1.3, 1.6, 1.9 and falls at 1.15, 1.45, 1.75 (2.05 is past the stop) */
+    CHECK(bs_test_event_count(r, "p", -1, 0) == 7);
+    for (int j = 0; j < 7; j++)
+        CHECK_CLOSE(bs_test_event_time(r, "p", -1, 0, j), 1 + 0.3 * (j / 2) + (j % 2 ? 0.15 : 0),
+                    0, 1e-15);
+    CHECK(TABLE_AT(r, "sc", "p", 0.99) == 0 && TABLE_AT(r, "sc", "p", 1.0) == 1);
+    CHECK(TABLE_AT(r, "sc", "p", 1.2) == 0 && TABLE_AT(r, "sc", "p", 1.3) == 1);
+    bs_results_free(r);
+}
+
+/* ---- white_noise's values -------------------------------------------------- */
+
+/* splitmix64 as its authors write it: a state advanced by the golden
+   gamma, each output the finaliser of the new state. */
+static uint64_t splitmix_next(uint64_t *state)
+{
+    uint64_t z = (*state += UINT64_C(0x9e3779b97f4a7c15));
+    z = (z ^ (z >> 30)) * UINT64_C(0xbf58476d1ce4e5b9);
+    z = (z ^ (z >> 27)) * UINT64_C(0x94d049bb133111eb);
+    return z ^ (z >> 31);
+}
+
+/* Number n of the stream of `seed` (block.h: splitmix64 seeded with
+   splitmix64's first output from the seed), stepped to, as a uniform in
+   (0, 1) from its top 53 bits. */
+static double stream_uniform(uint64_t seed, uint64_t n)
+{
+    uint64_t first = seed, state, z = 0;
+    state = splitmix_next(&first);
+    for (uint64_t i = 0; i <= n; i++)
+        z = splitmix_next(&state);
+    return ldexp((double)(z >> 11) + 0.5, -53);
+}
+
+/* tests/models/sources_noise_values.yaml: every recorded value is
+   0.25 + sqrt(0.5 / 0.1) N_k, k the hit (row / 2: held over T/2), N_k =
+   sqrt(-2 ln U_2k') cos(2 pi U_2k'+1) with k' = 2k (hit k >= 0 is number
+   2k), the uniforms from the splitmix64 above (1e-12).  The generator is
+   checked first against splitmix64's published first output for seed 0,
+   0xe220a8397b1dcdaf. */
+void test_sources_noise_values(void)
+{
+    uint64_t zero = 0;
+    CHECK(splitmix_next(&zero) == UINT64_C(0xe220a8397b1dcdaf));
+    int rc;
+    bs_error err;
+    bs_results *r = bs_test_run_memory("tests/models/sources_noise_values.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    int stride = 0, col;
+    long rows;
+    const double *d = column(r, "sc", "n", &stride, &rows, &col);
+    CHECK(rows == 201);
+    double worst = d ? 0 : INFINITY;
+    for (long i = 0; d && i < rows; i++) {
+        uint64_t number = 2 * (uint64_t)(i / 2);
+        double u1 = stream_uniform(12345, 2 * number), u2 = stream_uniform(12345, 2 * number + 1);
+        double want = 0.25 + sqrt(0.5 / 0.1) * sqrt(-2 * log(u1)) * cos(2 * pi * u2);
+        worst = fmax(worst, fabs(d[i * stride + col] - want));
+    }
+    CHECK_CLOSE(worst, 0, 0, 1e-12);
+    bs_results_free(r);
 }
 
 /* ---- road_bump ------------------------------------------------------------- */
