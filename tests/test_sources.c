@@ -166,10 +166,12 @@ static double clipped(double u)
 }
 static double clipped_of_sin(double t) { return clipped(sin(t)); }
 static double straight_of_sin(double t) { return 2 * sin(t); }
+static double bent_of_sin(double t) { return sin(t) < 0 ? 2 * sin(t) : 4 * sin(t); }
 
 /* sin t through the tables over one period: values against the hand
    interpolation (1e-12), the integrals against the closed forms
-   2 pi/3 + 4 - 2 sqrt 3 (clip) and 0 (linear extrapolation: 2 sin t), 1e-8,
+   2 pi/3 + 4 - 2 sqrt 3 (clip), 0 (linear extrapolation: 2 sin t) and
+   4 x 2 - 2 x 2 = 4 (linear, three breakpoints: 2u below 0, 4u above), 1e-8,
    and each breakpoint crossed a zero crossing at its time (pi/6, 5 pi/6,
    pi, 7 pi/6, 11 pi/6 for the clipped table: 1e-9). */
 void test_sources_lookup(void)
@@ -180,6 +182,8 @@ void test_sources_lookup(void)
     CHECK(rc == 0);
     CHECK_CLOSE(worst_error(r, "sc", "clipped", clipped_of_sin), 0, 0, 1e-12);
     CHECK_CLOSE(worst_error(r, "sc", "straight", straight_of_sin), 0, 0, 1e-12);
+    CHECK_CLOSE(worst_error(r, "sc", "bent", bent_of_sin), 0, 0, 1e-12);
+    CHECK_CLOSE(RESULT(r, "sc", "i_bent", "final"), 4, 0, 1e-8);
     CHECK_CLOSE(RESULT(r, "sc", "i_clipped", "final"), 2 * pi / 3 + 4 - 2 * sqrt(3), 0, 1e-8);
     CHECK_CLOSE(RESULT(r, "sc", "i_straight", "final"), 0, 0, 1e-8);
     CHECK_CLOSE(RESULT(r, "sc", "straight", "min"), -2, 0, 1e-4);   /* extrapolated below 0 */
