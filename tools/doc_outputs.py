@@ -18,9 +18,11 @@ Python's standard library only.
     python3 tools/doc_outputs.py --blocksim build-asan/blocksim docs/suspension.md
 
 Which blocks, which commands
-  - A block is checked when its first line is `$ blocksim ...` (blocks
-    inside ``` fences are not indented blocks and are ignored).  A block
-    that starts with any other command (`$ awk`, `$ build/tests/run_tests`)
+  - A block is checked when its first line is `$ blocksim ...`, or
+    `$ awk ...` (which reads what the file's earlier commands wrote, e.g.
+    a row of a CSV file; see CHECKED_PROGRAMS).  Blocks inside ``` fences
+    are not indented blocks and are ignored.  A block that starts with any
+    other command (`$ build/tests/run_tests`, whose lines carry timings)
     is prose, not checked.
   - Inside a checked block every line starting with `$ ` is a command;
     a command line ending in `\\` continues on the next line.  The lines
@@ -88,6 +90,10 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 # Directories of the repository copied into the scratch directory.
 COPIED_DIRS = ("models", "tests", "bench", "examples", "docs")
+
+# The programs whose blocks are checked: blocksim, and awk for the docs
+# that read a row out of a file an earlier command wrote.
+CHECKED_PROGRAMS = ("blocksim", "awk")
 
 # Seconds one command may take before it counts as a failure.
 TIMEOUT = 300
@@ -164,7 +170,8 @@ def read_commands(path, lines):
         end = i
         while end > start and lines[end - 1].strip() == "":
             end -= 1
-        if dedent(lines[start]).startswith("$ blocksim"):
+        words = dedent(lines[start]).split()
+        if len(words) > 1 and words[0] == "$" and words[1] in CHECKED_PROGRAMS:
             commands.extend(split_block(path, lines, start, end))
     return commands
 
