@@ -13,7 +13,7 @@ test_src = files('run_tests.c', 'util.c', 'test_blocks.c',
                  'test_faults.c', 'test_limits.c', 'test_subsystems.c', 'test_graph.c',
                  'test_schema.c', 'test_jacobian.c', 'test_formats.c', 'test_hybrid.c',
                  'test_discrete.c', 'test_delay.c', 'test_sources.c', 'test_lab.c', 'test_linking.c',
-                 'test_cli_run.c', 'test_cli_signals.c', 'json_read.c')
+                 'test_cli_run.c', 'test_cli_signals.c', 'test_docs.c', 'json_read.c')
 run_tests = executable('run_tests', test_src, plot_src, cli_src, '../tools/lsan_hooks.c',
   include_directories : include_directories('.', '../tools'),
   link_with : internal_tests,

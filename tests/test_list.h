@@ -166,6 +166,10 @@ X(test_memory_filled)
 X(test_linking_needed)
 X(test_linking_loaded_when_needed)
 
+/* the docs' pasted output is the program's: test_docs.c */
+X(test_docs_outputs)
+X(test_docs_checker)
+
 /* command line: test_cli.c */
 X(test_cli_exit_codes)
 X(test_cli_blocks)
