@@ -104,8 +104,8 @@ SKIPPED = (
     (re.compile(r"#\s*not run\b"), "marked '# not run'"),
 )
 
-# What varies from run to run, normalised on both sides before comparing.
-# The first entry, the scratch directory, is filled in per file.
+# What varies from run to run, normalised on both sides before comparing
+# (besides the scratch directory's path, which normaliser() removes).
 NORMALISE = (
     (re.compile(r"\((\d+(\.\d+)?) ?(s|ms)\)"), r"(<time> \3)"),   # "(0.06 s)"
     (re.compile(r"\bpid \d+\b"), "pid <pid>"),                     # "pid 12345"
@@ -231,6 +231,7 @@ def run(command, blocksim, scratch):
         text = match.group(1) + shlex.quote(blocksim) + text[match.end():]
     env = dict(os.environ)
     env["BLOCKSIM_SOURCE"] = "never"
+    # the program under test first on the path, for anything that runs `blocksim` itself
     env["PATH"] = os.path.dirname(blocksim) + os.pathsep + env.get("PATH", "")
     try:
         done = subprocess.run(["/bin/sh", "-c", text], cwd=scratch, env=env,
