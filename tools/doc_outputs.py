@@ -408,7 +408,7 @@ def check_file(path, blocksim, update, problems):
         text = f.read()
     lines = text.split("\n")
     commands = read_commands(path, lines)
-    shown_name = os.path.relpath(path)
+    shown_name = path
     replacements = []       # (first, end, new lines)
     counts = {"checked": 0, "skipped": 0, "stale": 0}
     scratch = make_scratch()
@@ -434,13 +434,13 @@ def check_file(path, blocksim, update, problems):
             if any(f is None for f in failures):
                 continue
             counts["stale"] += 1
-            doc_index, message = failures[0]
+            doc_index, message = failures[0 if out or not err else 1]
             line = command.line if doc_index is None else command.first + doc_index + 1
             note = "" if status == 0 else " (exit status %s)" % status
             problems.append("%s: %s%s\n      at line %d: %s" % (
                 where, command.title(), note, line, message))
             if update:
-                shows_err = any(l in command.shown for l in err)
+                shows_err = not out or any(l in command.shown for l in err)
                 real = out + err if shows_err else out
                 new = excerpt(command.shown, real, normalise)
                 replacements.append((command.first, command.end,
