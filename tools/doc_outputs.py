@@ -60,7 +60,9 @@ How output is compared
     cpu_ms in JSON).  Nothing else is relaxed: a number that changes in
     its last digit is stale.
 
---update rewrites each stale output block with the real output.  A block
+--update rewrites each stale output block with the real output (stdout;
+stdout then stderr when the doc showed a line of stderr's or the command
+wrote only to stderr, as an error message does).  A block
 without `...` is replaced whole.  A block with elisions stays an
 excerpt: each line the doc kept is looked for, in order, in the new
 output (exactly, else by its leading words, e.g. `fig8_x [mm]` or
