@@ -7,9 +7,10 @@
  * models/, tests/ ..., so nothing lands in the tree) and compares; a block
  * whose output moved on is a failure that names the file, the line and
  * the first differing line.  Every block is run, not a subset: the whole
- * check is about 9 s of CPU, 10-18 s on the study's 2-core machine with
- * other builds running (26 commands; the random road's, the plots' and
- * the sweeps' are most of it).
+ * check is about 10 s of CPU, 14-25 s on the study's 2-core machine with
+ * other builds running (30 commands in docs/suspension.md and
+ * docs/quarter_car.md; the random road's, the plots' and the sweeps' are
+ * most of it).
  * `python3 tools/doc_outputs.py --update FILE...` refreshes the docs.  A
  * second test holds the checker itself to its rules on a small document
  * of its own: a stale line fails at its line, `...` elides, `blocksim
