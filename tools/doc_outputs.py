@@ -273,7 +273,7 @@ def compare(shown, output, normalise):
     doc = [normalise(l) for l in shown]
     out = [normalise(l) for l in output]
     # Indices of the doc lines, grouped into runs between elisions.
-    runs, wild_end = [], False
+    runs = []               # (elided before it?, [indices into doc])
     wild = False
     current = None
     for k, line in enumerate(doc):
