@@ -10,7 +10,7 @@
  * check is about 10 s of CPU, 14-25 s on the study's 2-core machine with
  * other builds running (30 commands in docs/suspension.md and
  * docs/quarter_car.md; the random road's, the plots' and the sweeps' are
- * most of it).
+ * most of it; 28 s in the AddressSanitizer build).
  * `python3 tools/doc_outputs.py --update FILE...` refreshes the docs.  A
  * second test holds the checker itself to its rules on a small document
  * of its own: a stale line fails at its line, `...` elides, `blocksim
