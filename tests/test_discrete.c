@@ -37,7 +37,7 @@ static const double *column(const bs_results *r, const char *block, const char *
 /* u_k = sin(0.37 k T), T = 0.01, k = 0 .. 10^5: three discrete
    integrators (K = 2, x0 = 1) and H(z) = (0.5 z + 0.2)/(z^2 - 1.2 z + 0.5)
    (as lists and in z), a discrete state space and a clamped discrete PID
-   against their difference equations, 1e-12. */
+   (its integral from x0 = 0.1) against their difference equations, 1e-12. */
 void test_discrete_difference(void)
 {
     int rc, stride = 0, col;
@@ -51,7 +51,7 @@ void test_discrete_difference(void)
     int cols[7];
     for (int i = 0; i < 7 && d; i++)
         column(r, "sc", names[i], &stride, &rows, &cols[i]);
-    double kt = 2 * 0.01, fe = 1, be = 1, tr = 1, s1 = 1, s2 = 0, xi = 0, xf = 0;
+    double kt = 2 * 0.01, fe = 1, be = 1, tr = 1, s1 = 1, s2 = 0, xi = 0.1, xf = 0;
     double u1 = 0, u2 = 0, y1 = 0, y2 = 0, worst[7] = {0};
     int late_t = 0;
     for (long k = 0; d && k < rows; k++) {
@@ -189,6 +189,59 @@ void test_discrete_no_drift(void)
     CHECK(bad == 0);
     CHECK_CLOSE(RESULT(r, "sc", "hold", "final"), 1e6, 0, 0);
     CHECK_CLOSE(RESULT(r, "sc", "count", "final"), 1e7, 0, 0);
+    bs_results_free(r);
+}
+
+/* ---- A loop and a vector ------------------------------------------------------------ */
+
+/* At output j (t = 0.05 j) the last hit is k = j / 2: the counter shows k
+   and the hold [0.1 k, 3] (the clock at the hit, k T; 1e-12). */
+void test_discrete_counter(void)
+{
+    int rc, stride = 0, count, first, second;
+    long rows = 0;
+    bs_error err;
+    bs_results *r = bs_test_run_memory("tests/models/discrete_counter.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    const double *d = column(r, "sc", "count", &stride, &rows, &count);
+    column(r, "sc", "hold[1]", &stride, &rows, &first);
+    column(r, "sc", "hold[2]", &stride, &rows, &second);
+    CHECK(rows == 21);
+    double worst = 0;
+    for (long j = 0; d && first > 0 && second > 0 && j < rows; j++) {
+        const double *row = d + j * stride;
+        long k = j / 2;
+        worst = fmax(worst, fabs(row[count] - (double)k));
+        worst = fmax(worst, fabs(row[first] - 0.1 * (double)k));
+        worst = fmax(worst, fabs(row[second] - 3));
+    }
+    CHECK_CLOSE(worst, 0, 0, 1e-12);
+    bs_results_free(r);
+}
+
+/* Started at 0.5: at output time t (ms = 500 + 10 i) the hold from 0
+   shows its last hit 0.1 floor(ms / 100) -- 0.5 itself from the start --
+   and the one from 0.05 its last, 0.05 + 0.1 floor((ms - 50) / 100), from
+   0.55 on (1e-12). */
+void test_discrete_late_start(void)
+{
+    int rc, stride = 0, even, odd;
+    long rows = 0;
+    bs_error err;
+    bs_results *r = bs_test_run_memory("tests/models/discrete_late_start.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    const double *d = column(r, "sc", "even", &stride, &rows, &even);
+    column(r, "sc", "odd", &stride, &rows, &odd);
+    CHECK(rows == 51);
+    double worst = 0;
+    for (long i = 0; d && odd > 0 && i < rows; i++) {
+        const double *row = d + i * stride;
+        long ms = 500 + 10 * i;
+        worst = fmax(worst, fabs(row[even] - 0.1 * (double)(ms / 100)));
+        if (ms >= 550)
+            worst = fmax(worst, fabs(row[odd] - (0.05 + 0.1 * (double)((ms - 50) / 100))));
+    }
+    CHECK_CLOSE(worst, 0, 0, 1e-12);
     bs_results_free(r);
 }
 

@@ -89,6 +89,10 @@ void test_hybrid_relay(void)
     }
     /* the lag's own value at the switches: exactly the thresholds */
     CHECK_CLOSE(TABLE_AT(r, "sc", "lag", 0.5), 1 - exp(-0.5 / tau), 0, 1e-9);
+    /* held_on starts on between the thresholds (its lag at 0.5, x1 = tau
+       y): it stays on, the lag falling as 0.5 e^(-t/tau), until 0.3 */
+    CHECK_CLOSE(TABLE_AT(r, "sc_on", "lag_on", 0.1), 0.5 * exp(-0.1 / tau), 0, 1e-9);
+    CHECK_CLOSE(bs_test_event_time(r, "held_on", 1, -1, 0), tau * log(0.5 / 0.3), 1e-8, 0);
     bs_results_free(r);
 }
 
@@ -151,7 +155,8 @@ void test_hybrid_saturation(void)
 /* ---- |sin t| --------------------------------------------------------------- */
 
 /* The integral of |sin t| over [0, 10 pi] is 20 (1e-9); the nine kinks
-   inside are events at k pi (1e-9), alternately falling and rising. */
+   inside are events at k pi (1e-9), alternately falling and rising; the
+   integral of |t^2 / 2| over [0, 10] is 1000 / 6 (1e-9 relative). */
 void test_hybrid_abs_sine(void)
 {
     int rc;
@@ -165,6 +170,12 @@ void test_hybrid_abs_sine(void)
                     1e-9);
     /* never negative: the mode follows the sign of sin t from the start */
     CHECK(RESULT(r, "sc", "a", "min") >= 0);
+    bs_results_free(r);
+    /* t^2 / 2 leaves 0 with a zero slope: abs starts in its + mode */
+    r = bs_test_run_memory("tests/models/hybrid_abs_parabola.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    CHECK(RESULT(r, "sc", "flat", "min") >= 0);
+    CHECK_CLOSE(RESULT(r, "sc", "flat_area", "final"), 1000.0 / 6, 1e-9, 0);
     bs_results_free(r);
 }
 
@@ -252,13 +263,85 @@ void test_hybrid_switching(void)
     bs_results_free(r);
 }
 
+/* ---- Vector inputs ------------------------------------------------------------- */
+
+/* The integral of sin t where sin t > 1/2 (t <= 6: one interval). */
+static double upper_sine_area(double t)
+{
+    if (t <= PI / 6)
+        return 0;
+    return t < 5 * PI / 6 ? cos(PI / 6) - cos(t) : sqrt(3.0);
+}
+
+/* The integrals of max(sin t, 1/2) and max(2 cos t, 1/2) (t <= 6); 2 cos t
+   = 1/2 at a = acos(1/4) and 2 pi - a. */
+static double top_sine_area(double t)
+{
+    if (t <= PI / 6)
+        return t / 2;
+    if (t <= 5 * PI / 6)
+        return PI / 12 + cos(PI / 6) - cos(t);
+    return PI / 12 + sqrt(3.0) + (t - 5 * PI / 6) / 2;
+}
+
+static double top_cosine_area(double t)
+{
+    const double a = acos(0.25);
+    if (t <= a)
+        return 2 * sin(t);
+    if (t <= 2 * PI - a)
+        return 2 * sin(a) + (t - a) / 2;
+    return 2 * sin(a) + PI - a + 2 * (sin(t) + sin(a));
+}
+
+/* Each element its own: v = [sin t, 2 cos t] clipped to [-1, 1] (the
+   second is 2 sin(t + pi/2), so its integral is clipped_area's from pi/2);
+   switched by the control [sin t, 0.5] against 0.5 with >= (the second
+   element always passes: 2 cos t) and with !=0 (both pass: v), and by >
+   under the scalar control 0.5 (neither passes: 0); max(v, 1/2); every
+   integral within 1e-9 at every output time, >='s events where
+   sin t = 1/2, none for >. */
+void test_hybrid_vectors(void)
+{
+    int rc;
+    bs_error err;
+    bs_results *r = bs_test_run_memory("tests/models/hybrid_vectors.yaml", NULL, &rc, &err);
+    CHECK(rc == 0);
+    const bs_table *tb = r ? bs_results_find_table(r, "sc") : NULL;
+    const char *labels[] = {"clip_area[1]", "clip_area[2]", "gt_area[1]", "gt_area[2]",
+                            "ge_area[1]", "ge_area[2]", "top_area[1]", "top_area[2]",
+                            "ne_area[1]", "ne_area[2]"};
+    int col[10], found = tb != NULL;
+    for (int k = 0; k < 10; k++)
+        found &= (col[k] = tb ? bs_table_column(tb, labels[k]) : -1) > 0;
+    CHECK(found && bs_table_rows(tb) == 601);
+    double worst[10] = {0};
+    for (long i = 0; found && i < bs_table_rows(tb); i++) {
+        const double *row = bs_table_data(tb) + i * bs_table_columns(tb);
+        double t = row[0];
+        double want[10] = {1 - cos(t), clipped_area(t + PI / 2) - clipped_area(PI / 2),
+                           0, 0, upper_sine_area(t), 2 * sin(t),
+                           top_sine_area(t), top_cosine_area(t), 1 - cos(t), 2 * sin(t)};
+        for (int k = 0; k < 10; k++)
+            worst[k] = fmax(worst[k], fabs(row[col[k]] - want[k]));
+    }
+    for (int k = 0; k < 10; k++)
+        CHECK_CLOSE(worst[k], 0, 0, 1e-9);
+    CHECK_CLOSE(bs_test_event_time(r, "ge", 0, 1, 0), PI / 6, 0, 1e-9);
+    CHECK_CLOSE(bs_test_event_time(r, "ge", 0, -1, 0), 5 * PI / 6, 0, 1e-9);
+    CHECK(bs_test_event_count(r, "gt", -2, 0) == 0);
+    bs_results_free(r);
+}
+
 /* ---- Filters and controllers -------------------------------------------------------- */
 
 /* derivative: sin t through s/(tau s + 1) from rest is (sin t - x)/tau,
-   x = (sin t - tau cos t + tau e^(-t/tau))/(1 + tau^2), 1e-7; pid on
+   x = (sin t - tau cos t + tau e^(-t/tau))/(1 + tau^2), 1e-7, and from
+   x0 = 0.5, x + 0.5 e^(-t/tau); pid on
    e = 1: 0.5 + t + 10 e^(-5t), 1e-7; the clamped pid (see the model):
    piecewise linear, 1e-9, its limits met at 1.5 and 6 (events, 1e-9) --
-   without anti-windup it would still be at 2 at t = 3.2. */
+   without anti-windup it would still be at 2 at t = 3.2; a pid from
+   x0 = 0.25 whose only feedthrough is its D term, on sin t, 1e-7. */
 void test_hybrid_filters(void)
 {
     int rc;
@@ -271,9 +354,14 @@ void test_hybrid_filters(void)
         double t = times[i];
         double x = (sin(t) - tau * cos(t) + tau * exp(-t / tau)) / (1 + tau * tau);
         CHECK_CLOSE(TABLE_AT(r, "sc", "slope", t), (sin(t) - x) / tau, 0, 1e-7);
+        CHECK_CLOSE(TABLE_AT(r, "sc", "settling", t), (sin(t) - x - 0.5 * exp(-t / tau)) / tau,
+                    0, 1e-7);
         CHECK_CLOSE(TABLE_AT(r, "sc", "ctl", t), 0.5 + t + 10 * exp(-5 * t), 0, 1e-7);
         double held = t < 1.5 ? 0.5 + t : t < 3 ? 2 : t < 6 ? 4 - t : -2;
         CHECK_CLOSE(TABLE_AT(r, "sc", "held", t), held, 0, 1e-9);
+        double filtered = 5.0 / 26 * (5 * sin(t) - cos(t) + exp(-5 * t));
+        CHECK_CLOSE(TABLE_AT(r, "sc", "sampled", t), 2 * (1.25 - cos(t)) +
+                    5 * (sin(t) - filtered), 0, 1e-7);
     }
     CHECK_CLOSE(bs_test_event_time(r, "held", 0, 1, 0), 1.5, 0, 1e-9);
     CHECK_CLOSE(bs_test_event_time(r, "held", 1, -1, 0), 6, 0, 1e-9);
