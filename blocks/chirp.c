@@ -47,12 +47,6 @@ static int setup(bs_setup *s)
     return bs_setup_ports(s, 0, 1);
 }
 
-static int widths(bs_setup *s)
-{
-    bs_set_output_width(s, 0, 1);
-    return 0;
-}
-
 /* The piece at or just after t. */
 static int piece(const bs_value *p, double t)
 {
@@ -103,7 +97,7 @@ const bs_block_type bs_chirp_block = {
     .summary = "linear frequency sweep f0 -> f1 (Hz) over `duration`, phase-continuous",
     .params = params,
     .setup = setup,
-    .widths = widths,
+    .widths = bs_widths_scalar,
     .init = init,
     .output = output,
     .next_event = next_event,

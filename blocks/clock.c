@@ -14,12 +14,6 @@ static int setup(bs_setup *s)
     return bs_setup_ports(s, 0, 1);
 }
 
-static int widths(bs_setup *s)
-{
-    bs_set_output_width(s, 0, 1);
-    return 0;
-}
-
 static void output(bs_ctx *c)
 {
     c->y[0][0] = c->t;
@@ -30,7 +24,7 @@ const bs_block_type bs_clock_block = {
     .summary = "the simulation time: y = t",
     .params = params,
     .setup = setup,
-    .widths = widths,
+    .widths = bs_widths_scalar,
     .output = output,
     .linear = 1,
 };

@@ -56,12 +56,6 @@ static int setup(bs_setup *s)
     return bs_setup_ports(s, 0, 1);
 }
 
-static int widths(bs_setup *s)
-{
-    bs_set_output_width(s, 0, 1);
-    return 0;
-}
-
 /* On or off just after time t: t's place in its period (k from the
    floor, and the neighbouring edges looked at so that t a rounding error
    before an edge counts as the edge). */
@@ -123,7 +117,7 @@ const bs_block_type bs_pulse_block = {
                "time event",
     .params = params,
     .setup = setup,
-    .widths = widths,
+    .widths = bs_widths_scalar,
     .init = init,
     .output = output,
     .next_event = next_event,

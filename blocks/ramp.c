@@ -32,12 +32,6 @@ static int setup(bs_setup *s)
     return bs_setup_ports(s, 0, 1);
 }
 
-static int widths(bs_setup *s)
-{
-    bs_set_output_width(s, 0, 1);
-    return 0;
-}
-
 static int init(bs_ctx *c)
 {
     int *ramping = calloc(1, sizeof *ramping);
@@ -73,7 +67,7 @@ const bs_block_type bs_ramp_block = {
                "time event",
     .params = params,
     .setup = setup,
-    .widths = widths,
+    .widths = bs_widths_scalar,
     .init = init,
     .output = output,
     .next_event = next_event,

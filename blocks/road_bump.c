@@ -64,13 +64,6 @@ static int setup(bs_setup *s)
     return 0;
 }
 
-static int widths(bs_setup *s)
-{
-    bs_set_output_width(s, 0, 1);
-    bs_set_output_width(s, 1, 1);
-    return 0;
-}
-
 static int init(bs_ctx *c)
 {
     bump *b = calloc(1, sizeof *b);
@@ -122,7 +115,7 @@ const bs_block_type bs_road_bump_block = {
                "height h, length L at speed V",
     .params = params,
     .setup = setup,
-    .widths = widths,
+    .widths = bs_widths_scalar,
     .init = init,
     .output = output,
     .next_event = next_event,

@@ -149,13 +149,6 @@ static int setup(bs_setup *s)
     return 0;
 }
 
-static int widths(bs_setup *s)
-{
-    bs_set_output_width(s, 0, 1);
-    bs_set_output_width(s, 1, 1);
-    return 0;
-}
-
 /* ---- Init: the profile ----------------------------------------------------- */
 
 static void release(bs_ctx *c)
@@ -304,7 +297,7 @@ const bs_block_type bs_road_iso8608_block = {
                "made once with FFTW",
     .params = params,
     .setup = setup,
-    .widths = widths,
+    .widths = bs_widths_scalar,
     .init = init,
     .output = output,
     .finish = finish,

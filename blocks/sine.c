@@ -24,12 +24,6 @@ static int setup(bs_setup *s)
     return bs_setup_ports(s, 0, 1);
 }
 
-static int widths(bs_setup *s)
-{
-    bs_set_output_width(s, 0, 1);
-    return 0;
-}
-
 static void output(bs_ctx *c)
 {
     const bs_value *p = c->p;
@@ -52,7 +46,7 @@ const bs_block_type bs_sine_block = {
     .summary = "sine source: y = bias + amplitude sin(frequency t + phase)",
     .params = params,
     .setup = setup,
-    .widths = widths,
+    .widths = bs_widths_scalar,
     .output = output,
     .linear = 1,
     .phasor = phasor,

@@ -28,12 +28,6 @@ static int setup(bs_setup *s)
     return bs_setup_ports(s, 0, 1);
 }
 
-static int widths(bs_setup *s)
-{
-    bs_set_output_width(s, 0, 1);
-    return 0;
-}
-
 static int init(bs_ctx *c)
 {
     int *stepped = calloc(1, sizeof *stepped);
@@ -67,7 +61,7 @@ const bs_block_type bs_step_block = {
     .summary = "step source: initial before `time`, final at and after",
     .params = params,
     .setup = setup,
-    .widths = widths,
+    .widths = bs_widths_scalar,
     .init = init,
     .output = output,
     .next_event = next_event,

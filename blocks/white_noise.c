@@ -49,12 +49,6 @@ static int setup(bs_setup *s)
                                   bs_setup_param(s, P_OFFSET));
 }
 
-static int widths(bs_setup *s)
-{
-    bs_set_output_width(s, 0, 1);
-    return 0;
-}
-
 /* At hit k = (t - offset) / T, a whole number up to rounding (numbered
    0, 1, 2, ... from t = offset, and -1, -2, ... before it as the odd
    numbers 1, 3, ..., so that every hit of any run has its own). */
@@ -76,6 +70,6 @@ const bs_block_type bs_white_noise_block = {
                "psd / sample_time; seeded",
     .params = params,
     .setup = setup,
-    .widths = widths,
+    .widths = bs_widths_scalar,
     .output = output,
 };

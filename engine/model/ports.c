@@ -138,6 +138,13 @@ void bs_set_output_width(bs_setup *s, int port, int width)
     }
 }
 
+int bs_widths_scalar(bs_setup *s)
+{
+    for (int port = 0; port < s->b->n_out; port++)
+        bs_set_output_width(s, port, 1);
+    return 0;
+}
+
 void bs_setup_states(bs_setup *s, int n)
 {
     s->b->nx = n;

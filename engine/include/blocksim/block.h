@@ -150,6 +150,9 @@ BS_API int bs_output_width(const bs_setup *s, int port);
 /* Widths above BS_MAX_WIDTH are an error (reported by the engine). */
 #define BS_MAX_WIDTH (1 << 24)
 BS_API void bs_set_output_width(bs_setup *s, int port, int width);
+/* A widths slot for a block whose outputs are all scalars (a source):
+   every output 1 wide.  `.widths = bs_widths_scalar`. */
+BS_API int bs_widths_scalar(bs_setup *s);
 BS_API void bs_setup_states(bs_setup *s, int n);                 /* final call only */
 /* Hybrid parts (setup or the final widths call; see below): discrete
    states (c->xd, updated at sample hits), zero-crossing functions
